@@ -1,0 +1,112 @@
+"""Rendering for a distorted photo: an undistorted pinhole canvas plus a resampling map.
+
+OpenGL only rasterises pinhole projections, so gltex renders every photo-aligned buffer
+(labels, depth, colour) into a *canvas*: a pinhole image with the photo's focal lengths
+(times ``scale``) whose size and principal point are grown by a margin so that it covers
+every pixel of the distorted photo. ``map_x, map_y`` give, for each pixel of the distorted
+photo, the canvas pixel its ray passes through, ready for ``cv2.remap``:
+nearest-neighbour for label buffers (so each photo pixel gets exactly the triangle its
+ray hits, up to the canvas resolution), bilinear for colour and depth.
+
+Without distortion the canvas is the photo itself and the map is the identity.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from gltex.camera import Intrinsics
+
+# Remapping with nearest neighbour for labels, bilinear for colours and depth.
+NEAREST = cv2.INTER_NEAREST
+LINEAR = cv2.INTER_LINEAR
+
+
+@dataclass(frozen=True, eq=False)
+class Canvas:
+    """A pinhole canvas covering a distorted photo.
+
+    intrinsics  pinhole intrinsics of the canvas (no distortion), pixels of the canvas.
+    photo       the distorted photo's intrinsics.
+    map_x, map_y  (H, W) float32 canvas pixel coordinates of each photo pixel centre,
+                OpenCV pixel origin, or None when the canvas is the photo (no distortion).
+    """
+
+    intrinsics: Intrinsics
+    photo: Intrinsics
+    map_x: np.ndarray | None
+    map_y: np.ndarray | None
+
+    @property
+    def is_identity(self) -> bool:
+        return self.map_x is None
+
+    def to_photo(self, image: np.ndarray, interpolation: int = LINEAR,
+                 border_value: float | int = 0) -> np.ndarray:
+        """Resample a canvas-sized image (H', W'[, C]) into the distorted photo (H, W[, C]).
+
+        uint32 label images are remapped exactly (nearest) by splitting into 16-bit halves,
+        since cv2.remap does not take 32-bit unsigned integers.
+        """
+        if self.is_identity:
+            return image
+        if image.dtype == np.uint32:
+            if interpolation != NEAREST:
+                raise ValueError("uint32 label images must be remapped with NEAREST")
+            lo = (image & 0xFFFF).astype(np.uint16)
+            hi = (image >> 16).astype(np.uint16)
+            lo = cv2.remap(lo, self.map_x, self.map_y, NEAREST, borderMode=cv2.BORDER_CONSTANT,
+                           borderValue=int(border_value) & 0xFFFF)
+            hi = cv2.remap(hi, self.map_x, self.map_y, NEAREST, borderMode=cv2.BORDER_CONSTANT,
+                           borderValue=int(border_value) >> 16)
+            return lo.astype(np.uint32) | (hi.astype(np.uint32) << 16)
+        return cv2.remap(image, self.map_x, self.map_y, interpolation,
+                         borderMode=cv2.BORDER_CONSTANT, borderValue=border_value)
+
+
+def make_canvas(photo: Intrinsics, *, scale: float = 1.0, margin_px: int = 2,
+                max_growth: float = 3.0) -> Canvas:
+    """Pinhole canvas for ``photo`` at ``scale`` times its resolution.
+
+    The canvas bounds are the undistorted positions of the photo's border pixels plus
+    ``margin_px`` (canvas pixels) so bilinear/nearest lookups never fall off the canvas.
+    ``max_growth`` caps the canvas side relative to the photo for fisheye-like lenses
+    whose undistorted border runs off to infinity.
+    """
+    if not photo.has_distortion and scale == 1.0:
+        return Canvas(photo, photo, None, None)
+    W, H = photo.width, photo.height
+    xs = np.arange(W, dtype=np.float64)
+    ys = np.arange(H, dtype=np.float64)
+    border = np.concatenate([
+        np.stack([xs, np.zeros(W)], 1), np.stack([xs, np.full(W, H - 1.0)], 1),
+        np.stack([np.zeros(H), ys], 1), np.stack([np.full(H, W - 1.0), ys], 1),
+    ])
+    und = photo.undistort_pixels(border)  # photo-scale pinhole pixels
+    lo = np.minimum(und.min(0), [0.0, 0.0])
+    hi = np.maximum(und.max(0), [W - 1.0, H - 1.0])
+    lo = np.maximum(lo, [-(max_growth - 1) / 2 * W, -(max_growth - 1) / 2 * H])
+    hi = np.minimum(hi, [(max_growth + 1) / 2 * W, (max_growth + 1) / 2 * H])
+    # canvas pixel = scale * (pinhole pixel - lo) + margin
+    cw = int(np.ceil((hi[0] - lo[0]) * scale)) + 2 * margin_px + 1
+    ch = int(np.ceil((hi[1] - lo[1]) * scale)) + 2 * margin_px + 1
+    # Pixel-centre mapping: canvas coordinate c = scale * (p + 0.5) - 0.5 + offset.
+    off = margin_px - scale * lo
+    cx = scale * (photo.cx + 0.5) - 0.5 + off[0]
+    cy = scale * (photo.cy + 0.5) - 0.5 + off[1]
+    canvas_intr = Intrinsics(cw, ch, photo.fx * scale, photo.fy * scale, cx, cy)
+    # map: for every photo pixel, the canvas pixel its ray goes through
+    map_x = np.empty((H, W), np.float32)
+    map_y = np.empty((H, W), np.float32)
+    rows_per_block = max(1, 2_000_000 // W)  # bounds the temporary float64 arrays
+    for r0 in range(0, H, rows_per_block):
+        r1 = min(H, r0 + rows_per_block)
+        gx, gy = np.meshgrid(xs, ys[r0:r1])
+        px = np.stack([gx.ravel(), gy.ravel()], 1)
+        xy = photo.undistort(photo.normalized_from_pixels(px))
+        map_x[r0:r1] = (canvas_intr.fx * xy[:, 0] + canvas_intr.cx).reshape(r1 - r0, W)
+        map_y[r0:r1] = (canvas_intr.fy * xy[:, 1] + canvas_intr.cy).reshape(r1 - r0, W)
+    return Canvas(canvas_intr, photo, map_x, map_y)

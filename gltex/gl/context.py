@@ -1,0 +1,156 @@
+"""The process's headless OpenGL context (moderngl through EGL).
+
+Everything that touches GL goes through one ``GLContext``: it creates the context, picks
+the EGL device, reports the renderer and compiles shader programs by name (cached per
+context). Without a GPU, Mesa's llvmpipe serves the same GL 4.5 API.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import threading
+
+from gltex.errors import GLError, ShaderError
+from gltex.gl.shaders import read_shader, shader_path
+
+ENV_DEVICE = "GLTEX_EGL_DEVICE"
+_STAGES = {".vert": "vertex_shader", ".frag": "fragment_shader", ".geom": "geometry_shader"}
+
+MISSING_EGL_HELP = (
+    "could not create a headless OpenGL context through EGL. gltex needs the EGL and "
+    "Mesa GL libraries: on Debian/Ubuntu `apt install libegl1 libgl1-mesa-dri` "
+    "(a GPU driver's EGL works too). Underlying error: {err}"
+)
+
+
+class GLContext:
+    """Owns one moderngl context created headless through EGL.
+
+    ``device_index`` picks an EGL device on multi-GPU machines (default: the
+    ``GLTEX_EGL_DEVICE`` environment variable, else 0).
+    """
+
+    def __init__(self, device_index: int | None = None):
+        import moderngl
+
+        if device_index is None:
+            env = os.environ.get(ENV_DEVICE)
+            try:
+                device_index = int(env) if env else 0
+            except ValueError:
+                raise GLError(f"{ENV_DEVICE} must be an integer device index, got {env!r}")
+        self.device_index = device_index
+        try:
+            self.ctx = moderngl.create_context(
+                standalone=True, backend="egl", require=430, device_index=device_index)
+        except Exception as err:  # glcontext raises plain Exceptions with terse messages
+            raise GLError(MISSING_EGL_HELP.format(err=err)) from err
+        self._programs: dict[tuple, object] = {}
+        self._compute: dict[str, object] = {}
+
+    @property
+    def renderer(self) -> str:
+        """GL_RENDERER, e.g. 'llvmpipe (LLVM 15.0.6, 256 bits)' or 'NVIDIA H100/PCIe/SSE2'."""
+        return self.ctx.info["GL_RENDERER"]
+
+    @property
+    def is_software(self) -> bool:
+        return "llvmpipe" in self.renderer.lower() or "softpipe" in self.renderer.lower()
+
+    def describe(self) -> str:
+        return (f"{self.renderer} | {self.ctx.info['GL_VERSION']} | EGL device "
+                f"{self.device_index}")
+
+    def program(self, vertex: str, fragment: str | None = None, geometry: str | None = None,
+                defines: dict[str, object] | None = None):
+        """Compile (once per context) a program from shader files named in ``shaders/``.
+
+        ``program("label.vert", "label.frag")``. ``defines`` become ``#define`` lines
+        inserted after ``#version``. A compile error raises ShaderError naming the
+        file and the line.
+        """
+        key = (vertex, fragment, geometry, tuple(sorted((defines or {}).items())))
+        if key in self._programs:
+            return self._programs[key]
+        sources = {}
+        for name in (vertex, fragment, geometry):
+            if name is not None:
+                stage = _STAGES[os.path.splitext(name)[1]]
+                sources[stage] = (name, _with_defines(read_shader(name), defines))
+        try:
+            prog = self.ctx.program(**{stage: src for stage, (_, src) in sources.items()})
+        except Exception as err:
+            raise _shader_error(err, sources, defines) from err
+        self._programs[key] = prog
+        return prog
+
+    def compute(self, name: str, defines: dict[str, object] | None = None):
+        """Compile (once per context) a compute shader ``shaders/<name>``."""
+        key = name + repr(sorted((defines or {}).items()))
+        if key not in self._compute:
+            src = _with_defines(read_shader(name), defines)
+            try:
+                self._compute[key] = self.ctx.compute_shader(src)
+            except Exception as err:
+                raise _shader_error(err, {"compute_shader": (name, src)}, defines) from err
+        return self._compute[key]
+
+    def release(self) -> None:
+        for prog in self._programs.values():
+            prog.release()
+        self._programs.clear()
+        self._compute.clear()
+        self.ctx.release()
+
+
+def _with_defines(source: str, defines: dict[str, object] | None) -> str:
+    """Insert ``#define`` lines after ``#version`` and a ``#line`` so errors keep file lines."""
+    if not defines:
+        return source
+    lines = source.split("\n")
+    if not lines[0].startswith("#version"):
+        raise ShaderError("shader must start with a #version line to take defines")
+    extra = [f"#define {k} {v}" for k, v in defines.items()]
+    return "\n".join([lines[0], *extra, "#line 2", *lines[1:]])
+
+
+_LINE_PATTERNS = (re.compile(r"^\s*\d+:(\d+)\(\d+\)"),   # Mesa: 0:12(5): error: ...
+                  re.compile(r"^\s*ERROR:\s*\d+:(\d+)"),  # NVIDIA/AMD: ERROR: 0:12: ...
+                  re.compile(r"^\s*\d+\((\d+)\)\s*:"))    # NVIDIA: 0(12) : error ...
+
+
+def _shader_error(err: Exception, sources: dict, defines) -> ShaderError:
+    """Turn moderngl's compile/link message into one that names shader file and line."""
+    text = str(err)
+    stage_names = {"vertex_shader": "vertex_shader", "fragment_shader": "fragment_shader",
+                   "geometry_shader": "geometry_shader", "compute_shader": "compute_shader"}
+    culprit = None
+    for stage, (name, _) in sources.items():
+        if stage_names[stage] in text or len(sources) == 1:
+            culprit = name
+    if culprit is None:
+        culprit = " + ".join(name for name, _ in sources.values())
+    where = []
+    for line in text.splitlines():
+        for pat in _LINE_PATTERNS:
+            m = pat.match(line)
+            if m:
+                where.append(f"{shader_path(culprit.split(' + ')[0])}:{m.group(1)}: "
+                             f"{line.strip()}")
+                break
+    detail = "\n".join(where) if where else text
+    return ShaderError(f"shader {culprit} failed to compile/link:\n{detail}")
+
+
+_shared: GLContext | None = None
+_lock = threading.Lock()
+
+
+def get_context(device_index: int | None = None) -> GLContext:
+    """The process-wide GLContext, created on first use."""
+    global _shared
+    with _lock:
+        if _shared is None:
+            _shared = GLContext(device_index)
+        return _shared
