@@ -199,7 +199,7 @@ class Pose:
         center = np.asarray(center, dtype=np.float64)
         z = np.asarray(target, dtype=np.float64) - center
         z /= np.linalg.norm(z)
-        x = np.cross(z, -np.asarray(up, dtype=np.float64))  # image x right, y down
+        x = np.cross(z, np.asarray(up, dtype=np.float64))  # image x right (forward x up)
         if np.linalg.norm(x) < 1e-9:
             raise InputError("look_at: viewing direction is parallel to 'up'")
         x /= np.linalg.norm(x)

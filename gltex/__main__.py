@@ -1,0 +1,7 @@
+"""``python -m gltex`` runs the command line."""
+
+import sys
+
+from gltex.cli import main
+
+sys.exit(main())
