@@ -1,0 +1,98 @@
+"""Photos and their depth buffers resident on the GPU as layers of two array textures.
+
+``PhotoLayers`` holds up to ``capacity`` photos (RGBA8) and their metric depth buffers
+(R32F) as layers of one ``sampler2DArray`` each, sized to the largest photo. It evicts the
+least recently used layers when a pass needs photos that are not resident. Memory:
+``capacity * W * H * 8`` bytes of GPU memory; ``layers_for_budget`` picks the capacity.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from typing import Callable, Sequence
+
+import moderngl
+import numpy as np
+
+from gltex.camera import Camera
+from gltex.errors import GltexError
+from gltex.gl.context import GLContext
+
+MAX_LAYERS = 32  # the candidate mask is a 32-bit uint per triangle
+
+
+def layers_for_budget(width: int, height: int, budget_bytes: int, n_photos: int) -> int:
+    """How many photo layers fit ``budget_bytes`` (RGBA8 + R32F per photo), at least 1."""
+    per_layer = width * height * 8
+    return int(max(1, min(MAX_LAYERS, n_photos, budget_bytes // per_layer)))
+
+
+class PhotoLayers:
+    """GPU-resident photos + depth buffers, indexed by photo index, LRU-evicted.
+
+    load_photo(i) -> (H, W, 3) uint8 RGB; load_depth(i) -> (H, W) float32 metric depth
+    of the distorted photo (0 = nothing), both called only for photos not resident.
+    """
+
+    def __init__(self, gl: GLContext, cameras: Sequence[Camera], capacity: int,
+                 load_photo: Callable[[int], np.ndarray],
+                 load_depth: Callable[[int], np.ndarray]):
+        self.gl = gl
+        self.cameras = list(cameras)
+        self.capacity = int(min(capacity, MAX_LAYERS))
+        self.width = max(c.intrinsics.width for c in self.cameras)
+        self.height = max(c.intrinsics.height for c in self.cameras)
+        ctx = gl.ctx
+        size = (self.width, self.height, self.capacity)
+        self.photos = ctx.texture_array(size, 4, dtype="f1")
+        self.photos.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        self.photos.repeat_x = self.photos.repeat_y = False
+        self.depths = ctx.texture_array(size, 1, dtype="f4")
+        self.depths.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        self._load_photo = load_photo
+        self._load_depth = load_depth
+        self._layer_of: OrderedDict[int, int] = OrderedDict()  # photo -> layer, LRU order
+        self.uploads = 0
+
+    def resident(self) -> dict[int, int]:
+        return dict(self._layer_of)
+
+    def ensure(self, photos: Sequence[int]) -> dict[int, int]:
+        """Make ``photos`` resident (evicting others); returns photo -> layer for them."""
+        photos = list(dict.fromkeys(int(p) for p in photos))
+        if len(photos) > self.capacity:
+            raise GltexError(f"{len(photos)} photos needed at once, capacity {self.capacity}")
+        for p in photos:
+            if p in self._layer_of:
+                self._layer_of.move_to_end(p)
+        missing = [p for p in photos if p not in self._layer_of]
+        free = sorted(set(range(self.capacity)) - set(self._layer_of.values()))
+        for p in missing:
+            if free:
+                layer = free.pop(0)
+            else:
+                victim = next(q for q in self._layer_of if q not in photos)
+                layer = self._layer_of.pop(victim)
+            self._upload(p, layer)
+            self._layer_of[p] = layer
+        return {p: self._layer_of[p] for p in photos}
+
+    def _upload(self, photo: int, layer: int) -> None:
+        cam = self.cameras[photo]
+        w, h = cam.intrinsics.size
+        rgb = self._load_photo(photo)
+        rgba = np.empty((h, w, 4), np.uint8)
+        rgba[..., :3] = rgb
+        rgba[..., 3] = 255
+        self.photos.write(rgba.tobytes(), viewport=(0, 0, layer, w, h, 1))
+        depth = np.ascontiguousarray(self._load_depth(photo), dtype=np.float32)
+        self.depths.write(depth.tobytes(), viewport=(0, 0, layer, w, h, 1))
+        self.uploads += 1
+
+    def can_add(self, photos: set[int]) -> bool:
+        """Whether ``photos`` can become resident without evicting what a batch uses."""
+        return len(set(self._layer_of) | photos) <= self.capacity
+
+    def release(self) -> None:
+        self.photos.release()
+        self.depths.release()

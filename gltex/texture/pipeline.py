@@ -1,0 +1,211 @@
+"""Texture a scene end to end: façades, visibility, colour gains, resampling, holes.
+
+``texture_scene`` is the one call behind ``gltex texture``, ``gltex demo`` and the
+service's texture jobs. Photos are streamed through a bounded decode cache and a bounded
+set of GPU layers, so memory does not grow with the number of photos.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from gltex.errors import InputError
+from gltex.facades import FacadeSegmentation, segment_facades
+from gltex.gl.context import GLContext, get_context
+from gltex.io.photos import PhotoCache
+from gltex.progress import ProgressFn, silent
+from gltex.scene import Scene
+from gltex.texture.colour import ColourObservations, sample_surface_points, solve_gains
+from gltex.texture.facade_layout import PAD, layout_facades
+from gltex.texture.holes import fill_rect
+from gltex.texture.layers import PhotoLayers, layers_for_budget
+from gltex.texture.model import TexturedModel
+from gltex.texture.resample import ResampleOptions, resample_pages
+from gltex.visibility import CullingOptions, LabelDepthRenderer, compute_visibility
+
+MODES = ("facade", "atlas")
+
+
+@dataclass(frozen=True)
+class TextureOptions:
+    """mode: "facade" (rectified textures, blended robustly) or "atlas" (one photo per
+    triangle, no blending); gsd: metres per texel (None: from the best photo);
+    max_angle_deg: viewing-angle limit for visibility and sampling (degrees);
+    colour_adjust: solve per-photo exposure gains; page_size: texture page side (texels);
+    max_texels: total texel budget; max_hole_texels: holes up to this size are
+    interpolated (None: 0.5 % of the façade's texels, at least 64); photo_budget_bytes:
+    memory for decoded photos and for GPU photo layers, each; facade_angle_tol_deg /
+    facade_dist_tol: façade segmentation (None: 1e-3 of the mesh diagonal)."""
+
+    mode: str = "facade"
+    gsd: float | None = None
+    max_angle_deg: float = 75.0
+    colour_adjust: bool = True
+    robust: bool = True
+    page_size: int = 4096
+    max_texels: float = 64e6
+    max_hole_texels: int | None = None
+    unseen_rgb: tuple[int, int, int] = (255, 0, 255)
+    photo_budget_bytes: int = 1_500_000_000
+    facade_angle_tol_deg: float = 5.0
+    facade_dist_tol: float | None = None
+    colour_points: int = 20000
+    smoothness: float = 1.0  # atlas mode: Potts weight relative to the data term
+
+    def __post_init__(self):
+        if self.mode not in MODES:
+            raise InputError(f"mode must be one of {MODES}, got {self.mode!r}")
+        if self.gsd is not None and not self.gsd > 0:
+            raise InputError(f"gsd must be positive, got {self.gsd}")
+
+
+@dataclass
+class TextureResult:
+    model: TexturedModel
+    report: dict = field(default_factory=dict)
+
+
+def segment_scene(scene: Scene, options: TextureOptions) -> FacadeSegmentation:
+    v = scene.mesh.vertices
+    diag = float(np.linalg.norm(v.max(0) - v.min(0)))
+    tol = options.facade_dist_tol or 1e-3 * diag
+    return segment_facades(scene.mesh, angle_tol_deg=options.facade_angle_tol_deg,
+                           dist_tol=tol)
+
+
+def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
+                  gl: GLContext | None = None, progress: ProgressFn = silent
+                  ) -> TextureResult:
+    """Texture ``scene`` (mesh + cameras + photos) and return the textured model."""
+    gl = gl or get_context()
+    timings = {}
+    t0 = time.perf_counter()
+    mesh, cameras = scene.mesh, scene.cameras
+    vertices, faces = mesh.vertices, mesh.faces
+    seg = segment_scene(scene, options)
+    n_facades = len(seg.facades)
+    facade_of_face = np.where(seg.facade_of_face >= 0, seg.facade_of_face, n_facades)
+    timings["facades_s"] = time.perf_counter() - t0
+
+    cache = PhotoCache(options.photo_budget_bytes)
+
+    def photo(i: int) -> np.ndarray:
+        cam = cameras[i]
+        return cache.get(scene.photo_path(cam), cam.intrinsics.size)
+
+    t0 = time.perf_counter()
+    pts, pts_face = sample_surface_points(vertices, faces, options.colour_points)
+    obs = ColourObservations(pts, pts_face)
+    on_buffers = None
+    if options.colour_adjust:
+        on_buffers = lambda i, cam, buf: obs.add(i, cam, buf.labels, photo(i))  # noqa: E731
+    vis = compute_visibility(gl, vertices, faces, cameras, origin=scene.origin,
+                             facade_of_face=facade_of_face,
+                             options=CullingOptions(max_angle_deg=options.max_angle_deg),
+                             on_buffers=on_buffers, progress=progress)
+    timings["visibility_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    gains = (solve_gains(obs, len(cameras)) if options.colour_adjust
+             else np.ones((len(cameras), 3)))
+    timings["colour_s"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    if options.mode == "facade":
+        layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
+                                             gsd=options.gsd, page_size=options.page_size,
+                                             max_texels=options.max_texels)
+        resample_opts = ResampleOptions(max_angle_deg=min(options.max_angle_deg + 5, 89.0),
+                                        robust=options.robust)
+    else:
+        from gltex.texture.atlas import layout_atlas
+
+        layout, placed, uvs = layout_atlas(vis, cameras, vertices, faces, mesh=mesh,
+                                           gains=gains, page_size=options.page_size,
+                                           max_texels=options.max_texels,
+                                           smoothness=options.smoothness)
+        resample_opts = ResampleOptions(max_angle_deg=89.0, robust=False, best_only=True)
+    timings["layout_s"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    normals = mesh.face_normals
+    gsd_values = [p.gsd for p in placed] or [1.0]
+    ref_res = 1.0 / float(np.median(gsd_values))
+    with LabelDepthRenderer(gl, vertices, faces, scene.origin) as depth_renderer:
+        def depth(i: int) -> np.ndarray:
+            return depth_renderer.render(cameras[i]).depth
+
+        w = max(c.intrinsics.width for c in cameras)
+        h = max(c.intrinsics.height for c in cameras)
+        capacity = layers_for_budget(w, h, options.photo_budget_bytes, len(cameras))
+        layers = PhotoLayers(gl, cameras, capacity, photo, depth)
+        try:
+            pages = resample_pages(gl, layout, vertices, faces, normals, cameras, layers,
+                                   origin=scene.origin, gains=gains, ref_res=ref_res,
+                                   options=resample_opts, progress=progress)
+        finally:
+            layers.release()
+    timings["resample_s"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    rect_stats = []
+    for p in placed:
+        page = pages[p.page]
+        sl = np.s_[p.y:p.y + p.height, p.x:p.x + p.width]
+        inner = (p.width - 2 * PAD) * (p.height - 2 * PAD)
+        max_hole = options.max_hole_texels or max(64, int(0.005 * inner))
+        rect_stats.append(fill_rect(page.color[sl], page.info[sl], max_hole,
+                                    options.unseen_rgb, pad=PAD))
+    timings["holes_s"] = time.perf_counter() - t0
+
+    face_texture = np.full(len(faces), -1, np.int32)
+    face_texture[layout.face] = layout.page
+    uvs = np.where(np.isnan(uvs), 0.0, uvs)
+    prefix = "facades" if options.mode == "facade" else "atlas"
+    model = TexturedModel(
+        vertices=vertices, faces=faces, face_uvs=uvs, face_texture=face_texture,
+        textures=[pg.color for pg in pages],
+        texture_names=[f"{prefix}_{i:02d}" for i in range(len(pages))],
+        facade_of_face=seg.facade_of_face,
+        facade_kinds=[f.kind for f in seg.facades], origin=scene.origin)
+    report = _report(scene, seg, vis, placed, rect_stats, gains, options, timings, cache,
+                     layers)
+    model.metadata = report
+    return TextureResult(model, report)
+
+
+def _report(scene, seg, vis, placed, rect_stats, gains, options, timings, cache, layers
+            ) -> dict:
+    names = scene.image_names
+    inside = sum(s.inside for s in rect_stats)
+    seen = sum(s.seen for s in rect_stats)
+    filled = sum(s.filled for s in rect_stats)
+    unseen = sum(s.unseen for s in rect_stats)
+    opts = asdict(options)
+    opts["unseen_rgb"] = list(options.unseen_rgb)
+    return {
+        "options": opts,
+        "n_faces": int(scene.mesh.n_faces),
+        "n_photos": len(names),
+        "n_facades": len(seg.facades),
+        "n_textured_rects": len(placed),
+        "texels_inside": int(inside),
+        "coverage_seen": seen / inside if inside else 0.0,
+        "coverage_after_fill": (seen + filled) / inside if inside else 0.0,
+        "texels_unseen": int(unseen),
+        "faces_untextured": int(scene.mesh.n_faces - sum(
+            len(seg.facades[p.facade_id].face_indices) for p in placed)),
+        "gains": {n: [round(float(x), 4) for x in g] for n, g in zip(names, gains)},
+        "rects": [{
+            "facade": p.facade_id, "kind": seg.facades[p.facade_id].kind,
+            "page": p.page, "rect": [p.x, p.y, p.width, p.height],
+            "gsd_m": p.gsd, "gsd_best_photo_m": p.gsd_photo,
+            "photos": [names[i] for i in p.candidates],
+            "coverage": s.coverage, "filled_texels": s.filled, "unseen_texels": s.unseen,
+        } for p, s in zip(placed, rect_stats)],
+        "photo_cache": {"hits": cache.hits, "misses": cache.misses},
+        "gpu_photo_layers": {"capacity": layers.capacity, "uploads": layers.uploads},
+        "timings_s": {k: round(v, 3) for k, v in timings.items()},
+    }

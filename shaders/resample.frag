@@ -1,0 +1,117 @@
+#version 430
+// Projective resampling of one texel from every candidate photo (seed 000, 3.4-3.5):
+// project the texel's 3D point through each photo's lens distortion, keep it where the
+// photo's depth buffer says the point is not hidden, weight by effective resolution,
+// viewing angle and distance to the image border, reject samples inconsistent with the
+// others (weighted medoid + colour tolerance: a tree in front of a wall in one photo is
+// outvoted by the photos that see the wall), and average the inliers.
+// MAX_LAYERS and MAX_SAMPLES come as #defines from the Python side.
+
+uniform mat4 view[MAX_LAYERS];        // cam_from_world for origin-relative points
+uniform vec4 intr[MAX_LAYERS];        // fx, fy, cx, cy (pixels, OpenCV origin)
+uniform vec4 dist_a[MAX_LAYERS];      // k1, k2, p1, p2
+uniform vec4 dist_b[MAX_LAYERS];      // k3, k4, k5, k6
+uniform vec4 size[MAX_LAYERS];        // photo width, height; r2 max; unused
+uniform vec3 center[MAX_LAYERS];      // camera centre minus scene origin
+uniform vec3 gain[MAX_LAYERS];        // colour correction multiplied onto the photo
+uniform vec2 inv_array_size;          // 1 / (array texture width, height)
+uniform float ref_res;                // px per metre that weight 1 stands for
+uniform float cos_max_angle;          // cos of the largest viewing angle used
+uniform float depth_rel_bias;         // shadow test: hidden if z > d * (1 + rel) + abs
+uniform float depth_abs_bias;
+uniform float border_px;              // weight ramps from 0 to 1 over this many pixels
+uniform float inlier_tol;             // colour distance (0..1 RGB) to the medoid kept
+uniform int robust;                   // 0: plain weighted mean
+uniform int best_only;                // 1: keep only the highest-weight sample (no blending)
+uniform sampler2DArray photos;        // RGBA8, row 0 = top of the photo
+uniform sampler2DArray depths;        // R32F metric depth, 0 = nothing
+
+noperspective in vec3 v_pos;
+flat in vec3 v_normal;
+flat in uint v_mask;
+layout(location = 0) out vec4 out_color;
+layout(location = 1) out vec4 out_info;   // valid/255, inliers/255, 1 = inside, best layer/255
+
+vec2 distort(vec2 xy, vec4 a, vec4 b) {
+    float r2 = dot(xy, xy);
+    float radial = (1.0 + r2 * (a.x + r2 * (a.y + r2 * b.x)))
+                 / (1.0 + r2 * (b.y + r2 * (b.z + r2 * b.w)));
+    float x = xy.x, y = xy.y;
+    return vec2(x * radial + 2.0 * a.z * x * y + a.w * (r2 + 2.0 * x * x),
+                y * radial + a.z * (r2 + 2.0 * y * y) + 2.0 * a.w * x * y);
+}
+
+void main() {
+    vec3 col[MAX_SAMPLES];
+    float wt[MAX_SAMPLES];
+    int lay[MAX_SAMPLES];
+    int n = 0;
+    for (int k = 0; k < MAX_LAYERS && n < MAX_SAMPLES; ++k) {
+        if ((v_mask & (1u << uint(k))) == 0u) continue;
+        vec3 xc = (view[k] * vec4(v_pos, 1.0)).xyz;
+        if (xc.z <= 1e-6) continue;
+        vec2 xy = xc.xy / xc.z;
+        if (dot(xy, xy) > size[k].z) continue;          // outside the lens model's range
+        vec2 p = distort(xy, dist_a[k], dist_b[k]) * intr[k].xy + intr[k].zw;
+        vec2 wh = size[k].xy;
+        if (p.x < 0.0 || p.y < 0.0 || p.x > wh.x - 1.0 || p.y > wh.y - 1.0) continue;
+        vec3 to_cam = center[k] - v_pos;
+        float cosang = dot(v_normal, normalize(to_cam));
+        if (cosang < cos_max_angle) continue;
+        // shadow-map test on the 2x2 depth texels around p
+        ivec2 p0 = ivec2(floor(p));
+        float dmin = 1e30;
+        for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) {
+                ivec2 q = min(p0 + ivec2(dx, dy), ivec2(wh) - 1);
+                float d = texelFetch(depths, ivec3(q, k), 0).r;
+                dmin = min(dmin, d > 0.0 ? d : -1.0);
+            }
+        if (dmin <= 0.0 || xc.z > dmin * (1.0 + depth_rel_bias) + depth_abs_bias) continue;
+        vec3 c = texture(photos, vec3((p + 0.5) * inv_array_size, float(k))).rgb * gain[k];
+        float res = intr[k].x / xc.z / ref_res;
+        float edge = min(min(p.x, wh.x - 1.0 - p.x), min(p.y, wh.y - 1.0 - p.y));
+        float border = smoothstep(0.0, 1.0, clamp(edge / border_px, 0.0, 1.0));
+        col[n] = c;
+        wt[n] = max(res * res * cosang * cosang * border, 1e-8);
+        lay[n] = k;
+        ++n;
+    }
+    if (n == 0) {
+        out_color = vec4(0.0);
+        out_info = vec4(0.0, 0.0, 1.0, 0.0);
+        return;
+    }
+    // weighted medoid: the sample closest (in weighted L1 colour distance) to all others
+    int best = 0;
+    int heaviest = 0;
+    float best_cost = 1e30;
+    for (int i = 0; i < n; ++i) {
+        if (wt[i] > wt[heaviest]) heaviest = i;
+        float cost = 0.0;
+        for (int j = 0; j < n; ++j) {
+            vec3 d = abs(col[i] - col[j]);
+            cost += wt[j] * (d.r + d.g + d.b);
+        }
+        if (cost < best_cost) { best_cost = cost; best = i; }
+    }
+    vec3 acc = vec3(0.0);
+    float wsum = 0.0;
+    int inliers = 0;
+    int top = best;
+    float top_w = -1.0;
+    for (int i = 0; i < n; ++i) {
+        vec3 d = abs(col[i] - col[best]);
+        bool keep = robust == 0 || max(d.r, max(d.g, d.b)) <= inlier_tol;
+        if (keep) {
+            acc += wt[i] * col[i];
+            wsum += wt[i];
+            ++inliers;
+            if (wt[i] > top_w) { top_w = wt[i]; top = i; }
+        }
+    }
+    vec3 result = best_only == 1 ? col[robust == 0 ? heaviest : top] : acc / wsum;
+    out_color = vec4(clamp(result, 0.0, 1.0), 1.0);
+    out_info = vec4(float(n) / 255.0, float(inliers) / 255.0, 1.0,
+                    float(lay[robust == 0 ? heaviest : top]) / 255.0);
+}

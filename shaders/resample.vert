@@ -1,0 +1,18 @@
+#version 430
+// Texture-space pass: each triangle is drawn at its texel coordinates in a texture page
+// and carries its origin-relative 3D position, so every texel knows its surface point.
+uniform vec2 page_size;        // texels (width, height)
+in vec2 in_texel;              // texel coordinates in the page, x right, y down
+in vec3 in_pos;                // world position minus scene origin, metres
+in vec3 in_normal;             // unit face normal (outward)
+in uint in_mask;               // bit k set: photo layer k is a candidate for this triangle
+noperspective out vec3 v_pos;
+flat out vec3 v_normal;
+flat out uint v_mask;
+void main() {
+    v_pos = in_pos;
+    v_normal = in_normal;
+    v_mask = in_mask;
+    // framebuffer row r = texture row r (rows read back top first, as everywhere in gltex)
+    gl_Position = vec4(in_texel / page_size * 2.0 - 1.0, 0.0, 1.0);
+}
