@@ -12,6 +12,8 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 from gltex import __version__
 from gltex.errors import GltexError, InputError, NotBuiltError
 from gltex.progress import TerminalProgress
@@ -81,11 +83,64 @@ def _run_demo(args) -> int:
     return run_demo(args.dir, seed=args.seed, progress=TerminalProgress())
 
 
+# --- visibility -------------------------------------------------------------------------
+
+def _add_visibility(sub) -> None:
+    p = sub.add_parser(
+        "visibility", help="per-photo label/depth buffers and what each photo sees",
+        description=(
+            "Render, for every photo of a COLMAP model, which triangle each pixel sees "
+            "(z-buffer on the GPU, lens distortion included) and reduce it to: "
+            "image_names (COLMAP order by image_id), pixel_counts (int32, n_images x "
+            "n_faces: visible pixels of each triangle in each photo after back-face, "
+            "viewing-angle and distance culling), facade_of_face (int32), facade_images "
+            "(bool, n_facades x n_images), facade_coverage and face_areas, in one .npz."))
+    p.add_argument("--mesh", type=Path, required=True, help="mesh file (PLY/OBJ/GLB/OFF)")
+    p.add_argument("--colmap", type=Path, required=True, help="COLMAP sparse model folder")
+    p.add_argument("--out", type=Path, required=True, help="output .npz")
+    p.add_argument("--max-angle", type=float, default=75.0,
+                   help="largest viewing angle counted, degrees (default 75)")
+    p.add_argument("--max-distance", type=float, default=None,
+                   help="largest camera-to-triangle distance counted (default: none)")
+    p.add_argument("--save-buffers", type=Path, default=None, metavar="DIR",
+                   help="also write colour-coded label and depth PNGs per photo")
+    p.set_defaults(run=_run_visibility)
+
+
+def _run_visibility(args) -> int:
+    from gltex.gl import get_context
+    from gltex.scene import load_scene
+    from gltex.texture.pipeline import TextureOptions, segment_scene
+    from gltex.visibility import CullingOptions, compute_visibility
+    from gltex.visibility.preview import save_buffer_previews
+
+    t0 = time.perf_counter()
+    scene = load_scene(args.mesh, args.colmap)
+    seg = segment_scene(scene, TextureOptions())
+    n = len(seg.facades)
+    sink = None
+    if args.save_buffers is not None:
+        sink = lambda i, cam, buf: save_buffer_previews(  # noqa: E731
+            args.save_buffers, cam.name, buf.labels, buf.depth)
+    gl = get_context()
+    vis = compute_visibility(
+        gl, scene.mesh.vertices, scene.mesh.faces, scene.cameras, origin=scene.origin,
+        facade_of_face=np.where(seg.facade_of_face >= 0, seg.facade_of_face, n),
+        options=CullingOptions(max_angle_deg=args.max_angle, max_distance=args.max_distance),
+        with_depth=args.save_buffers is not None, on_buffers=sink,
+        progress=TerminalProgress())
+    path = vis.save_npz(args.out)
+    seen = int((vis.n_images_per_face() > 0).sum())
+    print(f"{path}: {vis.n_images} photos, {vis.n_faces} triangles ({seen} seen by at least "
+          f"one photo), {n} façades; {gl.renderer}; {time.perf_counter() - t0:.1f} s")
+    if args.save_buffers is not None:
+        print(f"label/depth previews in {args.save_buffers}")
+    return 0
+
+
 # --- stages still to come ---------------------------------------------------------------
 
 _PENDING = {
-    "visibility": ("per-camera label/depth buffers and visibility products "
-                   "(--mesh MESH --colmap SPARSE_DIR --out vis.npz)", "issue 3"),
     "texture": ("projective texturing, façade or atlas mode, and exports "
                 "(--mesh MESH --colmap SPARSE_DIR --images DIR --out DIR)", "issue 4"),
     "adjust": ("bundle adjustment with tie points, GCPs, control lines and GPS", "issue 5"),
@@ -104,6 +159,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     _add_demo(sub)
     _add_sample(sub)
+    _add_visibility(sub)
     for name, (what, issue) in _PENDING.items():
         p = sub.add_parser(name, help=f"{what} [not built yet]",
                            description=f"{what}. Not built yet in this version ({issue}).")
