@@ -40,24 +40,29 @@ class FacadeTexture:
     candidates: tuple[int, ...]
 
 
-def facade_gsd(vis: Visibility, cameras: list[Camera], centroid_depths: np.ndarray,
-               faces_of: np.ndarray) -> tuple[float, np.ndarray]:
-    """(best GSD in m/texel, per-photo GSD (n_images,), inf where unseen) of one façade.
+def facade_photo_gsd(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
+                     faces: np.ndarray, facade_of_face: np.ndarray, n_facades: int
+                     ) -> np.ndarray:
+    """(n_facades, n_images) GSD in m/texel each photo offers on each façade, inf unseen.
 
-    ``centroid_depths`` (n_images, k) camera-z of the façade's face centroids per photo,
-    ``faces_of`` (k,) the face indices.
+    depth = camera-z of the visible triangles' centroids, averaged with pixel counts.
     """
-    counts = vis.pixel_counts[:, faces_of].toarray().astype(np.float64)  # (n_images, k)
-    seen = counts.sum(1)
+    counts = vis.pixel_counts.tocoo()
+    img, face, n = counts.row, counts.col, counts.data.astype(np.float64)
+    centroids = vertices[faces[face]].mean(axis=1)
+    R = np.stack([c.pose.R[2] for c in cameras])  # third rows: camera z axis
+    t = np.array([c.pose.t[2] for c in cameras])
+    z = np.einsum("ij,ij->i", centroids, R[img]) + t[img]
+    fac = facade_of_face[face]
+    ok = (fac >= 0) & (fac < n_facades)
+    key = fac[ok].astype(np.int64) * len(cameras) + img[ok]
+    size = n_facades * len(cameras)
+    wsum = np.bincount(key, weights=n[ok], minlength=size)
+    zsum = np.bincount(key, weights=(n * z)[ok], minlength=size)
     fx = np.array([c.intrinsics.fx for c in cameras])
     with np.errstate(invalid="ignore", divide="ignore"):
-        depth = (counts * centroid_depths).sum(1) / seen
-        gsd = np.where(seen > 0, depth / fx, np.inf)
-    area_seen = counts > 0
-    cover = (area_seen * vis.face_areas[faces_of]).sum(1)
-    good = cover >= 0.25 * cover.max() if cover.max() > 0 else np.zeros_like(cover, bool)
-    best = float(gsd[good].min()) if good.any() else float("inf")
-    return best, gsd
+        depth = (zsum / wsum).reshape(n_facades, len(cameras))
+        return np.where(wsum.reshape(n_facades, -1) > 0, depth / fx, np.inf)
 
 
 def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camera],
@@ -72,17 +77,17 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
     the photo-derived GSD; textures are coarsened (never refined) to fit ``page_size``
     per façade and ``max_texels`` in total.
     """
-    centroids = vertices[faces].mean(axis=1)
+    n_facades = len(seg.facades)
+    photo_gsd = facade_photo_gsd(vis, cameras, vertices, faces, seg.facade_of_face, n_facades)
     usable = []
     for f in seg.facades:
-        fi = f.face_indices
         cov = vis.facade_coverage[f.facade_id]
-        cand = np.argsort(-cov, kind="stable")
-        cand = [int(i) for i in cand if cov[i] > 0][:max_candidates]
+        order = np.argsort(-cov, kind="stable")
+        cand = [int(i) for i in order if cov[i] > 0][:max_candidates]
         if not cand:
             continue
-        depths = np.stack([cam.pose.transform(centroids[fi])[:, 2] for cam in cameras])
-        best, _ = facade_gsd(vis, cameras, depths, fi)
+        good = cov >= 0.25 * cov.max()
+        best = float(photo_gsd[f.facade_id][good].min())
         g = float(gsd) if gsd else best
         if not np.isfinite(g) or g <= 0:
             continue

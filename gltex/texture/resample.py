@@ -145,8 +145,12 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
             fbo.viewport = (0, 0, pw, ph)
             ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
             _set_camera_uniforms(prog, cameras, layer_of, capacity, origin, gains)
-            masks = np.array([sum(1 << layer_of[p] for p in layout.candidates[i])
-                              for i in batch], dtype=np.uint32)
+            mask_of = {}
+            for i in batch:
+                cand = layout.candidates[i]
+                if cand not in mask_of:
+                    mask_of[cand] = sum(1 << layer_of[p] for p in cand)
+            masks = np.array([mask_of[layout.candidates[i]] for i in batch], dtype=np.uint32)
             data = np.zeros((len(batch), 3), dtype=[("texel", "f4", 2), ("pos", "f4", 3),
                                                     ("normal", "f4", 3), ("mask", "u4")])
             data["texel"] = layout.texel[batch]
