@@ -38,6 +38,11 @@ class FacadeTexture:
     gsd: float
     gsd_photo: float  # the GSD the best photo offers, before any size cap
     candidates: tuple[int, ...]
+    faces: np.ndarray  # (k,) mesh faces in this texture
+
+    @property
+    def label(self) -> str:
+        return f"facade_{self.facade_id}"
 
 
 def facade_photo_gsd(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
@@ -110,9 +115,9 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
     textures, face_l, page_l, texel_l, cand_l = [], [], [], [], []
     uvs = np.full((len(faces), 3, 2), np.nan)
     for (f, cand, g, best), p in zip(placements_in, placed):
-        textures.append(FacadeTexture(f.facade_id, p.page, p.x, p.y, p.width, p.height, g,
-                                      best, cand))
         fi = f.face_indices
+        textures.append(FacadeTexture(f.facade_id, p.page, p.x, p.y, p.width, p.height, g,
+                                      best, cand, fi))
         uv = f.to_uv(vertices[faces[fi]].reshape(-1, 3)).reshape(-1, 3, 2)
         tx = p.x + PAD + (uv[..., 0] - f.uv_min[0]) / g
         ty = p.y + PAD + (f.uv_max[1] - uv[..., 1]) / g

@@ -64,8 +64,12 @@ class TextureOptions:
 
 @dataclass
 class TextureResult:
+    """model: the textured model; report: the sidecar JSON content; photo_of_face: atlas
+    mode's chosen photo per triangle (n_faces,), -1 untextured (None in façade mode)."""
+
     model: TexturedModel
     report: dict = field(default_factory=dict)
+    photo_of_face: np.ndarray | None = None
 
 
 def segment_scene(scene: Scene, options: TextureOptions) -> FacadeSegmentation:
@@ -99,9 +103,16 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
     t0 = time.perf_counter()
     pts, pts_face = sample_surface_points(vertices, faces, options.colour_points)
     obs = ColourObservations(pts, pts_face)
-    on_buffers = None
-    if options.colour_adjust:
-        on_buffers = lambda i, cam, buf: obs.add(i, cam, buf.labels, photo(i))  # noqa: E731
+    centroid_obs = None
+    if options.mode == "atlas":  # photo-consistency of each triangle's centroid colour
+        centroid_obs = ColourObservations(vertices[faces].mean(axis=1),
+                                          np.arange(len(faces), dtype=np.int64))
+
+    def on_buffers(i, cam, buf):
+        if options.colour_adjust:
+            obs.add(i, cam, buf.labels, photo(i))
+        if centroid_obs is not None:
+            centroid_obs.add(i, cam, buf.labels, photo(i))
     vis = compute_visibility(gl, vertices, faces, cameras, origin=scene.origin,
                              facade_of_face=facade_of_face,
                              options=CullingOptions(max_angle_deg=options.max_angle_deg),
@@ -113,6 +124,7 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
     timings["colour_s"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
+    extra = {}
     if options.mode == "facade":
         layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
                                              gsd=options.gsd, page_size=options.page_size,
@@ -122,10 +134,12 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
     else:
         from gltex.texture.atlas import layout_atlas
 
-        layout, placed, uvs = layout_atlas(vis, cameras, vertices, faces, mesh=mesh,
-                                           gains=gains, page_size=options.page_size,
-                                           max_texels=options.max_texels,
-                                           smoothness=options.smoothness)
+        layout, placed, uvs, labels, energy = layout_atlas(
+            vis, cameras, vertices, faces, mesh=mesh, gains=gains, centroid_obs=centroid_obs,
+            page_size=options.page_size, max_texels=options.max_texels,
+            smoothness=options.smoothness)
+        extra["mrf_energy"] = energy
+        extra["photo_of_face"] = labels
         resample_opts = ResampleOptions(max_angle_deg=89.0, robust=False, best_only=True)
     timings["layout_s"] = time.perf_counter() - t0
 
@@ -170,14 +184,15 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
         texture_names=[f"{prefix}_{i:02d}" for i in range(len(pages))],
         facade_of_face=seg.facade_of_face,
         facade_kinds=[f.kind for f in seg.facades], origin=scene.origin)
-    report = _report(scene, seg, vis, placed, rect_stats, gains, options, timings, cache,
-                     layers)
+    report = _report(scene, seg, placed, rect_stats, gains, options, timings, cache, layers)
+    if "mrf_energy" in extra:
+        report["mrf_energy"] = [round(e, 3) for e in extra["mrf_energy"]]
+        report["n_charts"] = len(placed)
     model.metadata = report
-    return TextureResult(model, report)
+    return TextureResult(model, report, extra.get("photo_of_face"))
 
 
-def _report(scene, seg, vis, placed, rect_stats, gains, options, timings, cache, layers
-            ) -> dict:
+def _report(scene, seg, placed, rect_stats, gains, options, timings, cache, layers) -> dict:
     names = scene.image_names
     inside = sum(s.inside for s in rect_stats)
     seen = sum(s.seen for s in rect_stats)
@@ -195,12 +210,10 @@ def _report(scene, seg, vis, placed, rect_stats, gains, options, timings, cache,
         "coverage_seen": seen / inside if inside else 0.0,
         "coverage_after_fill": (seen + filled) / inside if inside else 0.0,
         "texels_unseen": int(unseen),
-        "faces_untextured": int(scene.mesh.n_faces - sum(
-            len(seg.facades[p.facade_id].face_indices) for p in placed)),
+        "faces_untextured": int(scene.mesh.n_faces - sum(len(p.faces) for p in placed)),
         "gains": {n: [round(float(x), 4) for x in g] for n, g in zip(names, gains)},
         "rects": [{
-            "facade": p.facade_id, "kind": seg.facades[p.facade_id].kind,
-            "page": p.page, "rect": [p.x, p.y, p.width, p.height],
+            "name": p.label, "page": p.page, "n_faces": int(len(p.faces)), "rect": [p.x, p.y, p.width, p.height],
             "gsd_m": p.gsd, "gsd_best_photo_m": p.gsd_photo,
             "photos": [names[i] for i in p.candidates],
             "coverage": s.coverage, "filled_texels": s.filled, "unseen_texels": s.unseen,

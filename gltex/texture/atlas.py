@@ -1,0 +1,248 @@
+"""Atlas mode: one photo per triangle, chosen by an MRF, baked without blending.
+
+Seed 001 (2.4-2.5): geologists keep the photo's own pixels, so every triangle takes its
+colour from exactly one photo. The choice minimises
+
+    E(l) = sum_f D(f, l_f) + smoothness * sum_{f~g} [l_f != l_g]
+
+over edge-adjacent triangles (Potts), with the data term
+
+    D(f, i) = (1 - q_fi / max_j q_fj) + consistency * min(1, |c_fi - m_f|_inf / tau)
+
+where q_fi is the number of pixels triangle f covers in photo i (effective resolution:
+it already falls with distance and viewing angle), c_fi the gain-corrected colour of f's
+centroid in photo i and m_f the per-channel median over the photos that see it (photo
+consistency: a tree in one photo makes that photo expensive for the wall behind it).
+Photos that do not see a triangle are not allowed for it. The optimiser is
+alpha-expansion with graph cuts (PyMaxflow, Boykov-Kolmogorov max-flow).
+
+Charts are the connected groups of triangles that chose the same photo; each is laid
+out as its projection into that photo (about one texel per photo pixel), packed into
+pages and baked by the resampling shader with the chart's photo as the only candidate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+
+from gltex.camera import Camera
+from gltex.errors import InputError
+from gltex.facades import face_adjacency
+from gltex.mesh import Mesh
+from gltex.texture.colour import ColourObservations
+from gltex.texture.packing import pack_shelves
+from gltex.texture.resample import PageLayout
+from gltex.visibility import Visibility
+
+PAD = 2
+INFEASIBLE = 1e6
+
+
+@dataclass(frozen=True)
+class Chart:
+    """A group of triangles textured from one photo, and where it went in the atlas."""
+
+    chart_id: int
+    photo: int
+    faces: np.ndarray
+    page: int
+    x: int
+    y: int
+    width: int
+    height: int
+    gsd: float          # metres per texel at the chart's mean depth
+    gsd_photo: float
+    candidates: tuple[int, ...]
+
+    @property
+    def label(self) -> str:
+        return f"chart_{self.chart_id}"
+
+
+def data_costs(vis: Visibility, centroid_obs: ColourObservations | None, gains: np.ndarray,
+               *, consistency: float = 1.0, tau: float = 40.0) -> sp.csr_matrix:
+    """(n_faces, n_images) sparse data term D (only feasible entries stored, + 1e-3 so
+    that stored zeros stay stored)."""
+    counts = vis.pixel_counts.T.tocsr().astype(np.float64)  # faces x images
+    qmax = counts.max(axis=1).toarray().ravel()
+    coo = counts.tocoo()
+    face, img, q = coo.row, coo.col, coo.data
+    cost = 1.0 - q / np.maximum(qmax[face], 1.0)
+    if centroid_obs is not None and centroid_obs.photo and consistency > 0:
+        ph = np.concatenate(centroid_obs.photo)
+        fc = np.concatenate(centroid_obs.point)  # point index == face index
+        rgb = np.concatenate(centroid_obs.rgb) * gains[ph]
+        med = _median_per_group(fc, rgb, vis.n_faces)
+        dev = np.abs(rgb - med[fc]).max(axis=1)
+        colour = np.full(len(face), 0.5)  # unknown where the centroid itself is hidden
+        key_obs = fc.astype(np.int64) * vis.n_images + ph
+        key = face.astype(np.int64) * vis.n_images + img
+        pos = np.searchsorted(np.sort(key_obs), key)
+        order = np.argsort(key_obs)
+        sorted_keys = key_obs[order]
+        hit = (pos < len(sorted_keys)) & (sorted_keys[np.minimum(pos, len(sorted_keys) - 1)]
+                                          == key)
+        colour[hit] = np.minimum(1.0, dev[order[pos[hit]]] / tau)
+        cost = cost + consistency * colour
+    return sp.csr_matrix((cost + 1e-3, (face, img)), shape=(vis.n_faces, vis.n_images))
+
+
+def _median_per_group(group: np.ndarray, values: np.ndarray, n_groups: int) -> np.ndarray:
+    """(n_groups, c) per-channel median of ``values`` (n, c) over rows sharing ``group``."""
+    out = np.zeros((n_groups, values.shape[1]))
+    counts = np.bincount(group, minlength=n_groups)
+    start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    for c in range(values.shape[1]):
+        order = np.lexsort((values[:, c], group))
+        v = values[order, c]
+        lo = start + (counts - 1) // 2
+        hi = start + counts // 2
+        ok = counts > 0
+        out[ok, c] = 0.5 * (v[lo[ok]] + v[hi[ok]])
+    return out
+
+
+def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
+                    cycles: int = 3) -> tuple[np.ndarray, list[float]]:
+    """Minimise the Potts energy; returns labels (n_faces,) (-1 where no photo is
+    feasible) and the energy after each cycle (non-increasing)."""
+    import maxflow
+
+    n, n_labels = costs.shape
+    dense_ok = costs.getnnz(axis=1) > 0
+    # initial labels: the cheapest feasible photo
+    labels = np.full(n, -1, np.int64)
+    if not dense_ok.any():
+        return labels, []
+    score = costs.copy()
+    score.data = INFEASIBLE - score.data  # largest score = cheapest stored (feasible) entry
+    labels[dense_ok] = np.asarray(score[dense_ok].argmax(axis=1)).ravel()
+
+    def unary(label_per_face: np.ndarray) -> np.ndarray:
+        out = np.full(n, INFEASIBLE)
+        ok = label_per_face >= 0
+        vals = np.asarray(costs[np.nonzero(ok)[0], label_per_face[ok]]).ravel()
+        vals[vals == 0] = INFEASIBLE  # not stored: infeasible
+        out[ok] = vals
+        return out
+
+    def energy(lab):
+        u = unary(lab)[dense_ok].sum()
+        a, b = edges[:, 0], edges[:, 1]
+        return float(u + smoothness * np.count_nonzero(lab[a] != lab[b]))
+
+    history = [energy(labels)]
+    a, b = edges[:, 0], edges[:, 1]
+    for _ in range(cycles):
+        for alpha in range(n_labels):
+            e0 = unary(labels)
+            e1 = unary(np.where(dense_ok, alpha, -1))
+            if not np.any(e1 < INFEASIBLE):
+                continue
+            g = maxflow.Graph[float]()
+            nodes = g.add_nodes(n)
+            # pairwise Potts, x = 1: switch to alpha
+            A = smoothness * (labels[a] != labels[b])
+            B = smoothness * (labels[a] != alpha)
+            C = smoothness * (alpha != labels[b])
+            K = B + C - A  # D = 0
+            src = e1.copy()   # cost of x = 1 (sink side)
+            snk = e0.copy()   # cost of x = 0 (source side)
+            np.add.at(src, a, C - A)
+            np.add.at(src, b, -C)
+            shift = np.minimum(src, snk)
+            src -= np.minimum(shift, 0)
+            snk -= np.minimum(shift, 0)
+            neg = src < 0
+            snk[neg] -= src[neg]
+            src[neg] = 0
+            neg = snk < 0
+            src[neg] -= snk[neg]
+            snk[neg] = 0
+            g.add_grid_tedges(nodes, src, snk)
+            keep = K > 0
+            g.add_edges(a[keep], b[keep], K[keep], np.zeros(int(keep.sum())))
+            g.maxflow()
+            switch = g.get_grid_segments(nodes) & (e1 < INFEASIBLE)
+            new = np.where(switch & dense_ok, alpha, labels)
+            if energy(new) <= history[-1] + 1e-9:
+                labels = new
+                history.append(energy(labels))
+    return labels, history
+
+
+def layout_atlas(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
+                 faces: np.ndarray, *, mesh: Mesh, gains: np.ndarray,
+                 centroid_obs: ColourObservations | None = None, page_size: int = 4096,
+                 max_texels: float = 64e6, smoothness: float = 1.0,
+                 texels_per_pixel: float = 1.0):
+    """Choose a photo per triangle, build charts, pack them; returns (PageLayout, charts,
+    face uvs (m, 3, 2) glTF convention, NaN where untextured)."""
+    if smoothness < 0:
+        raise InputError(f"smoothness must be >= 0, got {smoothness}")
+    costs = data_costs(vis, centroid_obs, gains)
+    edges = face_adjacency(mesh)
+    labels, history = alpha_expansion(costs, edges, smoothness)
+    m = len(faces)
+    same = labels[edges[:, 0]] == labels[edges[:, 1]]
+    e = edges[same & (labels[edges[:, 0]] >= 0)]
+    adj = sp.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(m, m))
+    _, comp = connected_components(adj, directed=False)
+    textured = np.nonzero(labels >= 0)[0]
+    comp_ids, inverse = np.unique(comp[textured], return_inverse=True)
+    groups = _split_groups(textured, inverse, len(comp_ids))
+    # projections of every corner into the chosen photo (ideal pinhole pixels)
+    corner_px = np.zeros((m, 3, 2))
+    corner_z = np.zeros((m, 3))
+    for i, cam in enumerate(cameras):
+        fi = textured[labels[textured] == i]
+        if fi.size == 0:
+            continue
+        xc = cam.pose.transform(vertices[faces[fi]].reshape(-1, 3))
+        z = xc[:, 2]
+        k = cam.intrinsics
+        px = np.stack([k.fx * xc[:, 0] / z + k.cx, k.fy * xc[:, 1] / z + k.cy], 1)
+        corner_px[fi] = px.reshape(-1, 3, 2)
+        corner_z[fi] = z.reshape(-1, 3)
+    total_px = sum(np.prod(np.ptp(corner_px[g].reshape(-1, 2), axis=0) + 1) for g in groups)
+    scale = texels_per_pixel * min(1.0, np.sqrt(max_texels / max(total_px, 1.0)))
+    dims, origins, scales = [], [], []
+    for g in groups:
+        p = corner_px[g].reshape(-1, 2)
+        lo = p.min(0)
+        s = min(scale, (page_size - 2 * PAD - 2) / max(np.ptp(p, axis=0).max(), 1e-9))
+        dims.append(np.ceil(np.ptp(p, axis=0) * s).astype(int) + 2 * PAD + 1)
+        origins.append(lo)
+        scales.append(s)
+    placed, page_sizes = pack_shelves(np.array(dims).reshape(-1, 2), page_size)
+    uvs = np.full((m, 3, 2), np.nan)
+    charts, face_l, page_l, texel_l, cand_l = [], [], [], [], []
+    for cid, (g, p, lo, s) in enumerate(zip(groups, placed, origins, scales)):
+        photo = int(labels[g[0]])
+        texel = (corner_px[g] - lo) * s + PAD + 0.5 + np.array([p.x, p.y])
+        pw, ph = page_sizes[p.page]
+        uvs[g] = texel / np.array([pw, ph])
+        depth = float(corner_z[g].mean())
+        gsd = depth / cameras[photo].intrinsics.fx / s
+        charts.append(Chart(cid, photo, g, p.page, p.x, p.y, p.width, p.height, gsd,
+                            depth / cameras[photo].intrinsics.fx, (photo,)))
+        face_l.append(g)
+        page_l.append(np.full(len(g), p.page, np.int32))
+        texel_l.append(texel)
+        cand_l.extend([(photo,)] * len(g))
+    if not charts:
+        return PageLayout([], np.zeros(0, np.int64), np.zeros(0, np.int32),
+                          np.zeros((0, 3, 2)), []), [], uvs, labels, history
+    layout = PageLayout(page_sizes, np.concatenate(face_l), np.concatenate(page_l),
+                        np.concatenate(texel_l), cand_l)
+    return layout, charts, uvs, labels, history
+
+
+def _split_groups(items: np.ndarray, inverse: np.ndarray, n: int) -> list[np.ndarray]:
+    order = np.argsort(inverse, kind="stable")
+    bounds = np.searchsorted(inverse[order], np.arange(n + 1))
+    return [items[order[bounds[k]:bounds[k + 1]]] for k in range(n)]
