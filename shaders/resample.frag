@@ -67,7 +67,9 @@ void main() {
                 float d = texelFetch(depths, ivec3(q, k), 0).r;
                 dmin = min(dmin, d > 0.0 ? d : -1.0);
             }
-        if (dmin <= 0.0 || xc.z > dmin * (1.0 + depth_rel_bias) + depth_abs_bias) continue;
+        bool depth_test = depth_abs_bias < 1e29;  // off only for the benchmark baseline
+        if (depth_test && (dmin <= 0.0 || xc.z > dmin * (1.0 + depth_rel_bias) + depth_abs_bias))
+            continue;
         vec3 c = texture(photos, vec3((p + 0.5) * inv_array_size, float(k))).rgb * gain[k];
         float res = intr[k].x / xc.z / ref_res;
         float edge = min(min(p.x, wh.x - 1.0 - p.x), min(p.y, wh.y - 1.0 - p.y));
@@ -82,17 +84,22 @@ void main() {
         out_info = vec4(0.0, 0.0, 1.0, 0.0);
         return;
     }
-    // weighted medoid: the sample closest (in weighted L1 colour distance) to all others
+    // medoid: the sample closest (L1 colour distance) to all others, every photo one vote
+    // (a close photo with a tree in front must not outvote the photos that see the wall);
+    // near-ties go to the sample with the higher weight
     int best = 0;
     int heaviest = 0;
     float best_cost = 1e30;
+    float wmax = 0.0;
+    for (int i = 0; i < n; ++i) wmax = max(wmax, wt[i]);
     for (int i = 0; i < n; ++i) {
         if (wt[i] > wt[heaviest]) heaviest = i;
         float cost = 0.0;
         for (int j = 0; j < n; ++j) {
             vec3 d = abs(col[i] - col[j]);
-            cost += wt[j] * (d.r + d.g + d.b);
+            cost += d.r + d.g + d.b;
         }
+        cost -= 0.02 * wt[i] / wmax;
         if (cost < best_cost) { best_cost = cost; best = i; }
     }
     vec3 acc = vec3(0.0);

@@ -187,6 +187,17 @@ def layout_atlas(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
     costs = data_costs(vis, centroid_obs, gains)
     edges = face_adjacency(mesh)
     labels, history = alpha_expansion(costs, edges, smoothness)
+    layout, charts, uvs = layout_charts(labels, edges, cameras, vertices, faces,
+                                        page_size=page_size, max_texels=max_texels,
+                                        texels_per_pixel=texels_per_pixel)
+    return layout, charts, uvs, labels, history
+
+
+def layout_charts(labels: np.ndarray, edges: np.ndarray, cameras: list[Camera],
+                  vertices: np.ndarray, faces: np.ndarray, *, page_size: int = 4096,
+                  max_texels: float = 64e6, texels_per_pixel: float = 1.0):
+    """Charts of a given photo-per-triangle labelling (-1 = untextured), laid out as their
+    projection into their photo and packed; returns (PageLayout, charts, uvs)."""
     m = len(faces)
     same = labels[edges[:, 0]] == labels[edges[:, 1]]
     e = edges[same & (labels[edges[:, 0]] >= 0)]
@@ -218,6 +229,9 @@ def layout_atlas(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
         dims.append(np.ceil(np.ptp(p, axis=0) * s).astype(int) + 2 * PAD + 1)
         origins.append(lo)
         scales.append(s)
+    if not groups:
+        return PageLayout([], np.zeros(0, np.int64), np.zeros(0, np.int32),
+                          np.zeros((0, 3, 2)), []), [], uvs
     placed, page_sizes = pack_shelves(np.array(dims).reshape(-1, 2), page_size)
     uvs = np.full((m, 3, 2), np.nan)
     charts, face_l, page_l, texel_l, cand_l = [], [], [], [], []
@@ -236,10 +250,10 @@ def layout_atlas(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
         cand_l.extend([(photo,)] * len(g))
     if not charts:
         return PageLayout([], np.zeros(0, np.int64), np.zeros(0, np.int32),
-                          np.zeros((0, 3, 2)), []), [], uvs, labels, history
+                          np.zeros((0, 3, 2)), []), [], uvs
     layout = PageLayout(page_sizes, np.concatenate(face_l), np.concatenate(page_l),
                         np.concatenate(texel_l), cand_l)
-    return layout, charts, uvs, labels, history
+    return layout, charts, uvs
 
 
 def _split_groups(items: np.ndarray, inverse: np.ndarray, n: int) -> list[np.ndarray]:

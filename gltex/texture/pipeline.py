@@ -27,6 +27,7 @@ from gltex.texture.resample import ResampleOptions, resample_pages
 from gltex.visibility import CullingOptions, LabelDepthRenderer, compute_visibility
 
 MODES = ("facade", "atlas")
+BASELINE_MODE = "naive"  # benchmark reference only (gltex.texture.naive)
 
 
 @dataclass(frozen=True)
@@ -42,7 +43,7 @@ class TextureOptions:
 
     mode: str = "facade"
     gsd: float | None = None
-    max_angle_deg: float = 75.0
+    max_angle_deg: float = 85.0
     colour_adjust: bool = True
     robust: bool = True
     page_size: int = 4096
@@ -56,7 +57,7 @@ class TextureOptions:
     smoothness: float = 1.0  # atlas mode: Potts weight relative to the data term
 
     def __post_init__(self):
-        if self.mode not in MODES:
+        if self.mode not in MODES + (BASELINE_MODE,):
             raise InputError(f"mode must be one of {MODES}, got {self.mode!r}")
         if self.gsd is not None and not self.gsd > 0:
             raise InputError(f"gsd must be positive, got {self.gsd}")
@@ -129,8 +130,20 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
         layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
                                              gsd=options.gsd, page_size=options.page_size,
                                              max_texels=options.max_texels)
-        resample_opts = ResampleOptions(max_angle_deg=min(options.max_angle_deg + 5, 89.0),
+        resample_opts = ResampleOptions(max_angle_deg=min(options.max_angle_deg + 4, 89.5),
                                         robust=options.robust)
+    elif options.mode == BASELINE_MODE:
+        from gltex.facades import face_adjacency
+        from gltex.texture.atlas import layout_charts
+        from gltex.texture.naive import naive_labels
+
+        labels = naive_labels(vertices, faces, cameras)
+        layout, placed, uvs = layout_charts(labels, face_adjacency(mesh), cameras, vertices,
+                                            faces, page_size=options.page_size,
+                                            max_texels=options.max_texels)
+        resample_opts = ResampleOptions(max_angle_deg=89.9, robust=False, best_only=True,
+                                        depth_test=False, border_px=1.0)
+        extra["photo_of_face"] = labels
     else:
         from gltex.texture.atlas import layout_atlas
 

@@ -40,6 +40,7 @@ class ResampleOptions:
     robust: bool = True
     inlier_tol: float = 0.16
     best_only: bool = False
+    depth_test: bool = True
 
 
 @dataclass
@@ -120,8 +121,9 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
     prog["inv_array_size"].value = (1.0 / layers.width, 1.0 / layers.height)
     prog["ref_res"].value = float(ref_res)
     prog["cos_max_angle"].value = float(np.cos(np.radians(options.max_angle_deg)))
-    prog["depth_rel_bias"].value = options.depth_rel_bias
-    prog["depth_abs_bias"].value = options.depth_abs_bias
+    # without the depth test (benchmark baseline only) any depth passes
+    prog["depth_rel_bias"].value = options.depth_rel_bias if options.depth_test else 1e30
+    prog["depth_abs_bias"].value = options.depth_abs_bias if options.depth_test else 1e30
     prog["border_px"].value = options.border_px
     prog["inlier_tol"].value = options.inlier_tol
     prog["robust"].value = int(options.robust)

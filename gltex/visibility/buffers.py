@@ -9,9 +9,10 @@ Contract (for every photo, at its full resolution, for the *distorted* photo):
 Distortion: OpenGL rasterises pinhole projections only. A photo with lens distortion is
 rendered into an undistorted *canvas* (``gltex.canvas``): the pinhole image with the
 photo's focal lengths, grown by a margin so it covers every distorted pixel. Labels are
-resampled into the photo through the distortion map with nearest neighbour, so each
-photo pixel takes the triangle under the canvas pixel nearest to its ray (exact up to
-half a canvas pixel; ``canvas_scale=2`` halves that). Depth is then recomputed exactly:
+resampled into the photo through the distortion map with nearest neighbour; where the
+2 x 2 canvas pixels around the pixel's ray disagree (near triangle edges), the ray is
+intersected with each of those triangles and the nearest hit wins, so each photo pixel
+gets the triangle its own ray hits (``refine_edges``). Depth is then recomputed exactly:
 the pixel's ray (iterative undistortion) intersected with the plane of its labelled
 triangle, so depth is exact for the triangle the pixel was given.
 
@@ -165,6 +166,7 @@ class LabelDepthRenderer:
             return CameraBuffers(labels_c.copy(), depth_c.copy() if with_depth else None,
                                  near, far)
         labels = canvas.to_photo(labels_c, NEAREST)
+        self.refine_edges(camera, labels, labels_c, canvas)
         depth = None
         if with_depth:
             depth = self.exact_depth(camera, labels, canvas)
@@ -174,6 +176,49 @@ class LabelDepthRenderer:
             off = np.abs(depth - nearest) > 0.05 * nearest
             depth[off] = nearest[off]
         return CameraBuffers(labels, depth, near, far)
+
+    def refine_edges(self, camera: Camera, labels: np.ndarray, labels_c: np.ndarray,
+                     canvas: Canvas) -> None:
+        """Fix, in place, photo pixels near triangle edges of the canvas.
+
+        Where the 2 x 2 canvas pixels around a photo pixel's ray carry different labels,
+        the nearest one may be the wrong triangle. For those pixels the ray (camera frame,
+        undistorted direction (x, y, 1)) is intersected with each of the (up to four)
+        candidate triangles, Moller-Trumbore, and the nearest hit wins; if none is hit
+        (the ray passes a gap between them) the nearest-neighbour label stays.
+        """
+        ch, cw = labels_c.shape
+        x0 = np.clip(np.floor(canvas.map_x).astype(np.int64), 0, cw - 2)
+        y0 = np.clip(np.floor(canvas.map_y).astype(np.int64), 0, ch - 2)
+        l00 = labels_c[y0, x0]
+        cand = np.stack([l00, labels_c[y0, x0 + 1], labels_c[y0 + 1, x0],
+                         labels_c[y0 + 1, x0 + 1]], axis=-1)
+        mixed = np.any(cand != l00[..., None], axis=-1)
+        rows, cols = np.nonzero(mixed)
+        if rows.size == 0:
+            return
+        cand = cand[rows, cols].astype(np.int64)  # (k, 4) face + 1, 0 = nothing
+        ci = canvas.intrinsics
+        d = np.stack([(canvas.map_x[rows, cols] - ci.cx) / ci.fx,
+                      (canvas.map_y[rows, cols] - ci.cy) / ci.fy,
+                      np.ones(rows.size)], axis=1)
+        best_t = np.full(rows.size, np.inf)
+        best = labels[rows, cols].astype(np.int64)
+        found = np.zeros(rows.size, bool)
+        for j in range(4):
+            lab = cand[:, j]
+            ok = lab > 0
+            if not ok.any():
+                continue
+            idx = np.nonzero(ok)[0]
+            tri = camera.pose.transform(
+                self.vertices[self.faces[lab[idx] - 1].ravel()]).reshape(-1, 3, 3)
+            t = _ray_triangle(d[idx], tri)
+            better = t < best_t[idx]
+            best_t[idx[better]] = t[better]
+            best[idx[better]] = lab[idx[better]]
+            found[idx[better]] = True
+        labels[rows[found], cols[found]] = best[found].astype(np.uint32)
 
     def exact_depth(self, camera: Camera, labels: np.ndarray, canvas: Canvas) -> np.ndarray:
         """Camera-z depth (H, W) float32 of each pixel's ray on its labelled triangle.
@@ -200,3 +245,21 @@ class LabelDepthRenderer:
             block = depth[r0:r0 + rows]
             block[hit] = z
         return depth
+
+
+def _ray_triangle(d: np.ndarray, tri: np.ndarray, eps: float = 1e-12) -> np.ndarray:
+    """Ray parameter t (k,) of rays from the origin along d (k, 3) hitting triangles
+    tri (k, 3, 3) (Moller-Trumbore, both sides); inf where they miss."""
+    e1 = tri[:, 1] - tri[:, 0]
+    e2 = tri[:, 2] - tri[:, 0]
+    p = np.cross(d, e2)
+    det = np.einsum("ij,ij->i", e1, p)
+    ok = np.abs(det) > eps
+    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+    s = -tri[:, 0]
+    u = np.einsum("ij,ij->i", s, p) * inv
+    q = np.cross(s, e1)
+    v = np.einsum("ij,ij->i", d, q) * inv
+    t = np.einsum("ij,ij->i", e2, q) * inv
+    hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0)
+    return np.where(hit, t, np.inf)

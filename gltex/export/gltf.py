@@ -1,0 +1,185 @@
+"""glTF 2.0 binary (.glb) export, written directly (JSON chunk + BIN chunk, PNGs embedded).
+
+Frames and units
+    gltex writes its Z-up world frame as-is: glTF's nominal frame is Y-up, but the data is not
+    rotated and no root rotation node is added, so every reader that applies node transforms
+    (trimesh included) gets back the input world coordinates. ``asset.extras.gltex.up_axis`` says
+    "Z"; a Y-up viewer shows the model lying on its back until rotated -90 degrees about X.
+    POSITION is float32 *relative* to ``model.origin``; the float64 origin is the node's
+    ``translation`` (JSON numbers keep full float64 precision), so absolute UTM coordinates
+    survive to float32 precision of the offsets (~1e-5 m for a 100 m building).
+
+Textures
+    UVs are glTF's own convention (0, 0 = top-left), written unchanged. One primitive per used
+    texture, plus one untextured primitive (plain lit grey material) when any face_texture is -1.
+    Textured materials are KHR_materials_unlit (the textures are photos: lighting is already in
+    them) with alphaMode MASK, cutoff 0.5: texels no photo saw (alpha 0) are cut out, all others
+    are opaque. MASK rather than BLEND because the alpha is binary coverage, not translucency,
+    and BLEND would force viewers into order-dependent transparency sorting and disable depth
+    writes. Materials are double-sided (input winding is not guaranteed to face outwards).
+
+Order
+    Corners are split into glTF vertices per (input vertex, uv) pair within a primitive (identical
+    corners share a vertex). Each primitive keeps its faces in input order, and
+    ``meshes[0].extras.gltex.face_index[p][i]`` is the input face index of triangle i of
+    primitive p (``texture_index[p]`` its texture, -1 = untextured), so input order is restorable.
+"""
+
+from __future__ import annotations
+
+import json
+import struct
+from pathlib import Path
+
+import numpy as np
+
+from gltex.errors import InputError
+from gltex.export import atomic
+
+GLB_MAGIC = 0x46546C67
+CHUNK_JSON = 0x4E4F534A
+CHUNK_BIN = 0x004E4942
+ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
+FLOAT, UNSIGNED_INT = 5126, 5125
+UNTEXTURED_COLOR = [0.8, 0.8, 0.8, 1.0]
+
+
+class _Bin:
+    """The BIN chunk under construction: 4-byte aligned bufferViews."""
+
+    def __init__(self):
+        self.parts: list[bytes] = []
+        self.length = 0
+        self.views: list[dict] = []
+
+    def add(self, data: bytes, target: int | None = None) -> int:
+        pad = (-self.length) % 4
+        if pad:
+            self.parts.append(b"\0" * pad)
+            self.length += pad
+        view = {"buffer": 0, "byteOffset": self.length, "byteLength": len(data)}
+        if target is not None:
+            view["target"] = target
+        self.parts.append(data)
+        self.length += len(data)
+        self.views.append(view)
+        return len(self.views) - 1
+
+
+def split_corners(vertex_ids: np.ndarray, uvs: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """Deduplicate triangle corners.
+
+    vertex_ids (c, 3) input vertex index per corner, uvs (c, 3, 2) or None. Returns
+    ``corners`` (k,) the flat corner index (into ``vertex_ids.reshape(-1)``) that defines each
+    new vertex, in order of first use, and ``indices`` (c, 3) the new vertex of each corner.
+    """
+    vid = vertex_ids.reshape(-1)
+    if uvs is None:
+        key = vid[:, None].astype(np.float64)
+    else:
+        key = np.column_stack([vid.astype(np.float64), uvs.reshape(-1, 2)])
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    order = np.argsort(first, kind="stable")
+    rank = np.empty_like(order)
+    rank[order] = np.arange(order.size)
+    return first[order], rank[inverse.reshape(-1)].reshape(-1, 3)
+
+
+def build_glb(model) -> bytes:
+    """The complete .glb file of ``model`` as bytes (see the module docstring for conventions)."""
+    atomic.check_exportable(model)
+    bin_ = _Bin()
+    accessors: list[dict] = []
+    materials: list[dict] = []
+    images: list[dict] = []
+    textures: list[dict] = []
+    primitives: list[dict] = []
+    face_index: list[list[int]] = []
+    texture_index: list[int] = []
+
+    def accessor(array: np.ndarray, type_: str, target: int, bounds: bool = False) -> int:
+        comp = UNSIGNED_INT if array.dtype == np.uint32 else FLOAT
+        acc = {"bufferView": bin_.add(np.ascontiguousarray(array).tobytes(), target),
+               "componentType": comp, "count": int(array.shape[0]), "type": type_}
+        if bounds:
+            acc["min"] = [float(x) for x in array.min(axis=0)]
+            acc["max"] = [float(x) for x in array.max(axis=0)]
+        accessors.append(acc)
+        return len(accessors) - 1
+
+    groups = atomic.group_faces(model.face_texture)
+    if -1 in groups:  # the untextured primitive comes last
+        groups[-1] = groups.pop(-1)
+    for k, fidx in groups.items():
+        fv = model.faces[fidx]
+        uvs = model.face_uvs[fidx] if k >= 0 else None
+        corners, indices = split_corners(fv, uvs)
+        pos = (model.vertices[fv.reshape(-1)[corners]] - model.origin).astype(np.float32)
+        attributes = {"POSITION": accessor(pos, "VEC3", ARRAY_BUFFER, bounds=True)}
+        if k >= 0:
+            uv = uvs.reshape(-1, 2)[corners].astype(np.float32)
+            attributes["TEXCOORD_0"] = accessor(uv, "VEC2", ARRAY_BUFFER)
+            image = bin_.add(atomic.encode_png(model.textures[k]))
+            images.append({"bufferView": image, "mimeType": "image/png",
+                           "name": str(model.texture_names[k])})
+            textures.append({"sampler": 0, "source": len(images) - 1})
+            materials.append({
+                "name": atomic.safe_name(model.texture_names[k]),
+                "pbrMetallicRoughness": {"baseColorTexture": {"index": len(textures) - 1},
+                                         "metallicFactor": 0.0, "roughnessFactor": 1.0},
+                "extensions": {"KHR_materials_unlit": {}},
+                "alphaMode": "MASK", "alphaCutoff": 0.5, "doubleSided": True})
+        else:
+            materials.append({
+                "name": "gltex_untextured",
+                "pbrMetallicRoughness": {"baseColorFactor": UNTEXTURED_COLOR,
+                                         "metallicFactor": 0.0, "roughnessFactor": 1.0},
+                "doubleSided": True})
+        ind = accessor(indices.reshape(-1).astype(np.uint32), "SCALAR", ELEMENT_ARRAY_BUFFER)
+        primitives.append({"attributes": attributes, "indices": ind,
+                           "material": len(materials) - 1, "mode": 4})
+        face_index.append(fidx.tolist())
+        texture_index.append(int(k))
+
+    gltf: dict = {
+        "asset": {"version": "2.0", "generator": "gltex",
+                  "extras": {"gltex": {"up_axis": "Z", "origin": [float(x) for x in model.origin],
+                                       "crs": model.crs, "n_faces": model.n_faces}}},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"name": "gltex_model", "mesh": 0,
+                   "translation": [float(x) for x in model.origin]}],
+        "meshes": [{"name": "gltex_model", "primitives": primitives,
+                    "extras": {"gltex": {"face_index": face_index,
+                                         "texture_index": texture_index}}}],
+        "materials": materials,
+        "accessors": accessors,
+        "bufferViews": bin_.views,
+        "buffers": [{"byteLength": bin_.length}],
+    }
+    if textures:
+        gltf["extensionsUsed"] = ["KHR_materials_unlit"]
+        gltf["images"] = images
+        gltf["textures"] = textures
+        gltf["samplers"] = [{"magFilter": 9729, "minFilter": 9987,
+                             "wrapS": 33071, "wrapT": 33071}]
+    return pack_glb(gltf, b"".join(bin_.parts))
+
+
+def pack_glb(gltf: dict, bin_data: bytes) -> bytes:
+    """GLB container: 12-byte header, JSON chunk padded with spaces, BIN chunk padded with zeros."""
+    js = json.dumps(gltf, separators=(",", ":"), allow_nan=False).encode("utf-8")
+    js += b" " * ((-len(js)) % 4)
+    bin_data += b"\0" * ((-len(bin_data)) % 4)
+    total = 12 + 8 + len(js) + 8 + len(bin_data)
+    if total >= 2**32:
+        raise InputError(f"model too large for one .glb ({total} bytes, the format's limit is 4 GiB)")
+    return b"".join([struct.pack("<III", GLB_MAGIC, 2, total),
+                     struct.pack("<II", len(js), CHUNK_JSON), js,
+                     struct.pack("<II", len(bin_data), CHUNK_BIN), bin_data])
+
+
+def export_glb(model, path: str | Path) -> Path:
+    """Write ``model`` as a .glb at ``path`` (atomically) and return the path."""
+    path = Path(path)
+    return atomic.atomic_write_bytes(path, build_glb(model))

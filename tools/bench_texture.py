@@ -1,0 +1,113 @@
+"""Accuracy benchmark of texturing: gltex façade and atlas modes against a naive texturer.
+
+On the sample scene (true poses): texture with each mode, render the result into the
+held-out views and compare with the ground-truth albedo renders: PSNR after a global
+per-channel gain, SSIM, coverage of the area seen by any photo, and PSNR on the façade
+region that the tree hides in some photos (vs the rest). On the real Sceaux photos
+(../shared/real/sceaux, when present): leave-one-out, texture from the other photos and
+compare a render with the held-out photo inside the mesh's silhouette.
+
+    python tools/bench_texture.py [--sample DIR] [--small] [--sceaux] [--holdout 3,7]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from gltex.evaluate import psnr_after_gain, render_model, ssim  # noqa: E402
+from gltex.gl import get_context  # noqa: E402
+from gltex.sample import generate_sample, load_sample  # noqa: E402
+from gltex.sample.evaluation import evaluate_model, summarize, training_visibility  # noqa
+from gltex.scene import Scene, load_scene  # noqa: E402
+from gltex.texture.pipeline import TextureOptions, texture_scene  # noqa: E402
+
+MODES = {
+    "naive": TextureOptions(mode="naive", colour_adjust=False),
+    "facade": TextureOptions(mode="facade"),
+    "atlas": TextureOptions(mode="atlas"),
+}
+SCEAUX = REPO.parent / "shared" / "real" / "sceaux"
+
+
+def bench_sample(root: Path, small: bool) -> None:
+    if not (root / "scene.json").is_file():
+        t0 = time.perf_counter()
+        generate_sample(root, small=small)
+        print(f"generated sample in {root} ({time.perf_counter() - t0:.1f} s)")
+    smp = load_sample(root)
+    scene = load_scene(root / "mesh.ply", root / "sparse", root / "images")
+    gl = get_context()
+    print(f"renderer: {gl.renderer}; {len(scene.cameras)} photos "
+          f"{scene.cameras[0].intrinsics.width}x{scene.cameras[0].intrinsics.height}, "
+          f"{scene.mesh.n_faces} triangles, {len(smp.eval_cameras)} held-out views")
+    train = training_visibility(gl, smp)
+    rows = {}
+    for name, opts in MODES.items():
+        t0 = time.perf_counter()
+        res = texture_scene(scene, opts, gl=gl)
+        dt = time.perf_counter() - t0
+        rows[name] = summarize(evaluate_model(gl, smp, res.model, train)) | {"seconds": dt}
+    print(f"\n{'mode':8} {'PSNR dB':>8} {'vs naive':>9} {'SSIM':>6} {'coverage':>9} "
+          f"{'occluder':>9} {'rest':>7} {'occ-rest':>9} {'time s':>7}")
+    base = rows["naive"]["psnr"]
+    for name, r in rows.items():
+        print(f"{name:8} {r['psnr']:8.2f} {r['psnr'] - base:+9.2f} {r['ssim']:6.3f} "
+              f"{r['coverage']:9.4f} {r['psnr_occluder']:9.2f} {r['psnr_rest']:7.2f} "
+              f"{r['psnr_occluder'] - r['psnr_rest']:+9.2f} {r['seconds']:7.1f}")
+
+
+def bench_sceaux(holdouts: list[int], mesh_name: str) -> None:
+    if not SCEAUX.is_dir():
+        print(f"real scene not found at {SCEAUX}; skipped")
+        return
+    full = load_scene(SCEAUX / mesh_name, SCEAUX / "sparse", SCEAUX / "images")
+    gl = get_context()
+    from gltex.io.photos import load_photo
+
+    print(f"\nSceaux leave-one-out, {mesh_name} ({full.mesh.n_faces} triangles), "
+          f"PSNR/SSIM inside the mesh silhouette of the held-out photo")
+    print(f"{'held out':10} {'mode':8} {'PSNR dB':>8} {'SSIM':>6} {'time s':>7}")
+    for k in holdouts:
+        held = full.cameras[k]
+        rest = [c for i, c in enumerate(full.cameras) if i != k]
+        scene = Scene(full.mesh, rest, full.image_dir, full.origin)
+        photo = load_photo(full.photo_path(held)).astype(np.float32) / 255.0
+        for name, opts in MODES.items():
+            t0 = time.perf_counter()
+            res = texture_scene(scene, opts, gl=gl)
+            dt = time.perf_counter() - t0
+            out = render_model(gl, res.model, held, supersample=1)
+            pred = out.rgb.astype(np.float32) / 255.0
+            mask = out.mask
+            print(f"{held.name:10} {name:8} {psnr_after_gain(pred, photo, mask):8.2f} "
+                  f"{ssim(pred, photo, mask):6.3f} {dt:7.1f}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sample", type=Path, default=None, help="sample dir (made if absent)")
+    ap.add_argument("--small", action="store_true", help="small sample preset")
+    ap.add_argument("--sceaux", action="store_true", help="also run Sceaux leave-one-out")
+    ap.add_argument("--holdout", default="3", help="Sceaux photos to hold out (indices)")
+    ap.add_argument("--sceaux-mesh", default="mesh.ply")
+    ap.add_argument("--no-sample", action="store_true")
+    args = ap.parse_args()
+    if not args.no_sample:
+        root = args.sample or Path(tempfile.mkdtemp(prefix="gltex-bench-"))
+        bench_sample(root, args.small)
+    if args.sceaux:
+        bench_sceaux([int(x) for x in args.holdout.split(",")], args.sceaux_mesh)
+
+
+if __name__ == "__main__":
+    main()
