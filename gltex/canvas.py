@@ -99,14 +99,53 @@ def make_canvas(photo: Intrinsics, *, scale: float = 1.0, margin_px: int = 2,
     cy = scale * (photo.cy + 0.5) - 0.5 + off[1]
     canvas_intr = Intrinsics(cw, ch, photo.fx * scale, photo.fy * scale, cx, cy)
     # map: for every photo pixel, the canvas pixel its ray goes through
-    map_x = np.empty((H, W), np.float32)
-    map_y = np.empty((H, W), np.float32)
-    rows_per_block = max(1, 2_000_000 // W)  # bounds the temporary float64 arrays
+    xy_x, xy_y = undistortion_grid(photo)
+    map_x = (canvas_intr.fx * xy_x + canvas_intr.cx).astype(np.float32)
+    map_y = (canvas_intr.fy * xy_y + canvas_intr.cy).astype(np.float32)
+    return Canvas(canvas_intr, photo, map_x, map_y)
+
+
+def undistortion_grid(photo: Intrinsics, step: int = 16, newton_steps: int = 0
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """Undistorted normalised coordinates (x, y), each (H, W) float64, of every pixel.
+
+    Exact undistortion on a grid every ``step`` pixels, a bicubic spline in between, then
+    ``newton_steps`` Gauss-Newton steps per pixel on ``distort(xy) = xy_d``: a few
+    vectorised passes instead of a full iterative solve per pixel. The spline alone is
+    within ~1e-6 px of the per-pixel solution for real lenses (12 MP, k1 = -0.2), one
+    Newton step brings it to ~1e-12 px; tests/test_canvas.py checks against
+    cv2.undistortPoints.
+    """
+    W, H = photo.width, photo.height
+    if not photo.has_distortion:
+        gx, gy = np.meshgrid(np.arange(W, dtype=np.float64), np.arange(H, dtype=np.float64))
+        return (gx - photo.cx) / photo.fx, (gy - photo.cy) / photo.fy
+    step = max(1, min(step, (min(W, H) - 1) // 4))  # at least 5 nodes for the spline
+    gxs = np.unique(np.append(np.arange(0, W, step), W - 1)).astype(np.float64)
+    gys = np.unique(np.append(np.arange(0, H, step), H - 1)).astype(np.float64)
+    gx, gy = np.meshgrid(gxs, gys)
+    coarse = photo.undistort(photo.normalized_from_pixels(np.stack([gx.ravel(), gy.ravel()],
+                                                                  1)))
+    coarse = coarse.reshape(len(gys), len(gxs), 2)
+    # bicubic spline through the grid nodes, evaluated at every pixel
+    from scipy.interpolate import RectBivariateSpline
+
+    out = [RectBivariateSpline(gys, gxs, coarse[..., c], kx=3, ky=3)(
+        np.arange(H, dtype=np.float64), np.arange(W, dtype=np.float64)) for c in range(2)]
+    xy_x, xy_y = out
+    rows_per_block = max(1, 1_000_000 // W)
+    xs = np.arange(W, dtype=np.float64)
     for r0 in range(0, H, rows_per_block):
         r1 = min(H, r0 + rows_per_block)
-        gx, gy = np.meshgrid(xs, ys[r0:r1])
-        px = np.stack([gx.ravel(), gy.ravel()], 1)
-        xy = photo.undistort(photo.normalized_from_pixels(px))
-        map_x[r0:r1] = (canvas_intr.fx * xy[:, 0] + canvas_intr.cx).reshape(r1 - r0, W)
-        map_y[r0:r1] = (canvas_intr.fy * xy[:, 1] + canvas_intr.cy).reshape(r1 - r0, W)
-    return Canvas(canvas_intr, photo, map_x, map_y)
+        gx, gy = np.meshgrid(xs, np.arange(r0, r1, dtype=np.float64))
+        target = photo.normalized_from_pixels(np.stack([gx, gy], -1))
+        xy = np.stack([xy_x[r0:r1], xy_y[r0:r1]], -1)
+        for _ in range(newton_steps):
+            residual = photo.distort(xy) - target
+            J = photo._distort_jacobian(xy)
+            det = J[..., 0, 0] * J[..., 1, 1] - J[..., 0, 1] * J[..., 1, 0]
+            det = np.where(np.abs(det) < 1e-12, 1e-12, det)
+            xy[..., 0] -= (J[..., 1, 1] * residual[..., 0] - J[..., 0, 1] * residual[..., 1]) / det
+            xy[..., 1] -= (-J[..., 1, 0] * residual[..., 0] + J[..., 0, 0] * residual[..., 1]) / det
+        xy_x[r0:r1], xy_y[r0:r1] = xy[..., 0], xy[..., 1]
+    return xy_x, xy_y

@@ -19,7 +19,7 @@ from gltex.gl.context import GLContext
 from gltex.progress import ProgressFn, silent
 from gltex.texture.layers import PhotoLayers
 
-MAX_SAMPLES = 12  # photos combined per texel at most
+MAX_SAMPLES = 8  # photos combined per texel at most
 
 
 @dataclass(frozen=True)

@@ -76,6 +76,7 @@ class LabelDepthRenderer:
         self._fbo_size = None
         self._attachments = ()
         self._canvases: dict[tuple, Canvas] = {}
+        self._floors: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         lo, hi = vertices.min(0), vertices.max(0)
         self._bbox_corners = np.array([[x, y, z] for x in (lo[0], hi[0])
                                        for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
@@ -187,17 +188,18 @@ class LabelDepthRenderer:
         candidate triangles, Moller-Trumbore, and the nearest hit wins; if none is hit
         (the ray passes a gap between them) the nearest-neighbour label stays.
         """
-        ch, cw = labels_c.shape
-        x0 = np.clip(np.floor(canvas.map_x).astype(np.int64), 0, cw - 2)
-        y0 = np.clip(np.floor(canvas.map_y).astype(np.int64), 0, ch - 2)
-        l00 = labels_c[y0, x0]
-        cand = np.stack([l00, labels_c[y0, x0 + 1], labels_c[y0 + 1, x0],
-                         labels_c[y0 + 1, x0 + 1]], axis=-1)
-        mixed = np.any(cand != l00[..., None], axis=-1)
-        rows, cols = np.nonzero(mixed)
+        x0, y0 = self._floor_maps(canvas)
+        # canvas 2x2 blocks (top-left corner at each pixel) whose labels are not uniform
+        block = np.zeros(labels_c.shape, bool)
+        tl = labels_c[:-1, :-1]
+        block[:-1, :-1] = ((tl != labels_c[:-1, 1:]) | (tl != labels_c[1:, :-1])
+                           | (tl != labels_c[1:, 1:]))
+        rows, cols = np.nonzero(block[y0, x0])
         if rows.size == 0:
             return
-        cand = cand[rows, cols].astype(np.int64)  # (k, 4) face + 1, 0 = nothing
+        bx, by = x0[rows, cols], y0[rows, cols]
+        cand = np.stack([labels_c[by, bx], labels_c[by, bx + 1], labels_c[by + 1, bx],
+                         labels_c[by + 1, bx + 1]], axis=-1).astype(np.int64)  # face + 1
         ci = canvas.intrinsics
         d = np.stack([(canvas.map_x[rows, cols] - ci.cx) / ci.fx,
                       (canvas.map_y[rows, cols] - ci.cy) / ci.fy,
@@ -205,20 +207,31 @@ class LabelDepthRenderer:
         best_t = np.full(rows.size, np.inf)
         best = labels[rows, cols].astype(np.int64)
         found = np.zeros(rows.size, bool)
+        v_cam = camera.pose.transform(self.vertices)
         for j in range(4):
             lab = cand[:, j]
             ok = lab > 0
             if not ok.any():
                 continue
             idx = np.nonzero(ok)[0]
-            tri = camera.pose.transform(
-                self.vertices[self.faces[lab[idx] - 1].ravel()]).reshape(-1, 3, 3)
-            t = _ray_triangle(d[idx], tri)
+            t = _ray_triangle(d[idx], v_cam[self.faces[lab[idx] - 1]])
             better = t < best_t[idx]
             best_t[idx[better]] = t[better]
             best[idx[better]] = lab[idx[better]]
             found[idx[better]] = True
         labels[rows[found], cols[found]] = best[found].astype(np.uint32)
+
+    def _floor_maps(self, canvas: Canvas) -> tuple[np.ndarray, np.ndarray]:
+        """Integer canvas pixel (x0, y0) of the 2x2 block around each photo pixel's ray."""
+        key = id(canvas)
+        if key not in self._floors:
+            ch, cw = canvas.intrinsics.height, canvas.intrinsics.width
+            if len(self._floors) >= len(self._canvases) + 1:
+                self._floors.clear()
+            self._floors[key] = (
+                np.clip(np.floor(canvas.map_x), 0, cw - 2).astype(np.int32),
+                np.clip(np.floor(canvas.map_y), 0, ch - 2).astype(np.int32))
+        return self._floors[key]
 
     def exact_depth(self, camera: Camera, labels: np.ndarray, canvas: Canvas) -> np.ndarray:
         """Camera-z depth (H, W) float32 of each pixel's ray on its labelled triangle.
@@ -227,7 +240,7 @@ class LabelDepthRenderer:
         frame (recovered from the distortion map); the triangle plane n.X = c in the
         camera frame gives depth z = c / (n . (x, y, 1)).
         """
-        tri = camera.pose.transform(self.vertices[self.faces.ravel()]).reshape(-1, 3, 3)
+        tri = camera.pose.transform(self.vertices)[self.faces]
         n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         c = np.einsum("ij,ij->i", n, tri[:, 0])
         ci = canvas.intrinsics

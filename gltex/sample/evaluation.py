@@ -1,0 +1,137 @@
+"""Judge a textured model against the sample scene's held-out ground truth.
+
+For every held-out view: render the model (``gltex.evaluate.render_model``) and the
+ground-truth albedo, and compare them on the pixels whose surface point at least one
+training photo sees (ignoring the tree, which is not in the mesh): a texture cannot be
+right where no photo looked. The *occluder region* is the part of those pixels whose
+surface point is hidden by the tree in at least one training photo; PSNR there shows
+whether the tree was pasted onto the wall.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gltex.evaluate import psnr_after_gain, render_model, ssim
+from gltex.texture.model import TexturedModel
+from gltex.visibility import LabelDepthRenderer
+
+
+@dataclass(frozen=True)
+class ViewScore:
+    name: str
+    psnr: float            # dB on pixels seen by some training photo
+    ssim: float
+    coverage: float        # fraction of those pixels the model textures (not unseen)
+    psnr_occluder: float   # dB on the pixels hidden by the tree in some training photo
+    psnr_rest: float       # dB on the other seen pixels
+    n_seen: int
+    n_occluder: int
+
+
+@dataclass
+class SampleVisibility:
+    """Per training photo: mesh-only labels and tree pixels, computed once per sample."""
+
+    mesh_labels: list[np.ndarray]
+    tree: list[np.ndarray]
+
+
+def training_visibility(gl, smp) -> SampleVisibility:
+    n = smp.mesh.n_faces
+    mesh_labels, tree = [], []
+    with LabelDepthRenderer(gl, smp.mesh.vertices, smp.mesh.faces, smp.origin) as rend, \
+            smp.gt_scene(gl, with_occluder=True) as with_tree:
+        for cam in smp.cameras:
+            mesh_labels.append(rend.render(cam, with_depth=False).labels)
+            lab = with_tree.render(cam, outputs=("labels",)).labels
+            tree.append(lab > n)
+    return SampleVisibility(mesh_labels, tree)
+
+
+def _surface_masks(smp, train: SampleVisibility, cam, labels, depth):
+    """(seen_any, tree_any) masks of the eval view's pixels."""
+    hit = labels > 0
+    rows, cols = np.nonzero(hit)
+    pts = cam.unproject(np.stack([cols, rows], 1).astype(np.float64), depth[hit])
+    face = labels[hit].astype(np.int64)  # face + 1
+    seen = np.zeros(len(pts), bool)
+    treed = np.zeros(len(pts), bool)
+    for tcam, lab, tr in zip(smp.cameras, train.mesh_labels, train.tree):
+        px, z = tcam.project(pts)
+        h, w = lab.shape
+        ix = np.rint(px[:, 0]).astype(np.int64, copy=False)
+        iy = np.rint(px[:, 1]).astype(np.int64, copy=False)
+        ok = (z > 0) & (ix >= 0) & (iy >= 0) & (ix < w) & (iy < h)
+        vis = np.zeros(len(pts), bool)
+        vis[ok] = lab[iy[ok], ix[ok]] == face[ok]
+        seen |= vis
+        treed[vis] |= tr[iy[vis], ix[vis]]
+    seen_m = np.zeros(labels.shape, bool)
+    tree_m = np.zeros(labels.shape, bool)
+    seen_m[rows, cols] = seen
+    tree_m[rows, cols] = treed
+    return seen_m, tree_m
+
+
+def evaluate_model(gl, smp, model: TexturedModel, train: SampleVisibility | None = None
+                   ) -> list[ViewScore]:
+    """Scores of ``model`` on every held-out view of the sample ``smp``."""
+    train = train or training_visibility(gl, smp)
+    scores = []
+    for cam in smp.eval_cameras:
+        gt = smp.render_gt(gl, cam, outputs=("rgb", "mask", "labels", "depth"))
+        out = render_model(gl, model, cam, outputs=("rgb", "mask", "labels"))
+        ref = gt.rgb.astype(np.float32) / 255.0
+        pred = out.rgb.astype(np.float32) / 255.0
+        seen, tree = _surface_masks(smp, train, cam, gt.labels, gt.depth)
+        seen &= gt.mask
+        textured = _textured_pixels(model, out.labels) & _seen_texels(gl, model, cam)
+        rest = seen & ~tree
+        scores.append(ViewScore(
+            cam.name, psnr_after_gain(pred, ref, seen), ssim(pred, ref, seen),
+            float((seen & textured).sum() / max(seen.sum(), 1)),
+            psnr_after_gain(pred, ref, seen & tree), psnr_after_gain(pred, ref, rest),
+            int(seen.sum()), int((seen & tree).sum())))
+    return scores
+
+
+def _seen_texels(gl, model: TexturedModel, cam) -> np.ndarray:
+    """Pixels whose texel is opaque (alpha >= 128: seen or interpolated, not unseen)."""
+    from dataclasses import replace
+
+    alpha = [np.repeat(t[..., 3:4], 4, axis=2) for t in model.textures]
+    out = render_model(gl, replace(model, textures=alpha), cam, outputs=("rgb",))
+    return out.rgb[..., 0] >= 128
+
+
+def _textured_pixels(model: TexturedModel, labels: np.ndarray) -> np.ndarray:
+    """Pixels showing a textured, seen texel (untextured faces and unseen texels excluded)."""
+    hit = labels > 0
+    face = labels.astype(np.int64) - 1
+    ok = np.zeros(labels.shape, bool)
+    ok[hit] = model.face_texture[face[hit]] >= 0
+    return ok
+
+
+def summarize(scores: list[ViewScore]) -> dict:
+    """Pixel-weighted means over the views."""
+    w = np.array([s.n_seen for s in scores], float)
+    wo = np.array([s.n_occluder for s in scores], float)
+
+    def mean(vals, weights):
+        vals = np.array(vals, float)
+        ok = np.isfinite(vals) & (weights > 0)
+        return float((vals[ok] * weights[ok]).sum() / weights[ok].sum()) if ok.any() else \
+            float("nan")
+
+    return {
+        "psnr": mean([s.psnr for s in scores], w),
+        "ssim": mean([s.ssim for s in scores], w),
+        "coverage": mean([s.coverage for s in scores], w),
+        "psnr_occluder": mean([s.psnr_occluder for s in scores], wo),
+        "psnr_rest": mean([s.psnr_rest for s in scores], w),
+        "n_views": len(scores),
+    }

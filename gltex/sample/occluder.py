@@ -1,0 +1,94 @@
+"""The tree in front of the main block's north wall: an occluder that is NOT in the mesh.
+
+A trunk (cylinder) and a lumpy canopy (a noise-displaced ellipsoidal icosphere), built in
+the building frame, textured with bark and foliage. It is rendered together with the
+building (same depth buffer) into the photos only, never into the evaluation views.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+
+from gltex.sample.building import BuildingFrame
+from gltex.sample.textures import bark_texture, leaves_texture
+
+TREE_XY = (7.0, 16.5)        # b frame: 4.5 m in front of the north wall (y = 12)
+TRUNK_RADIUS = 0.2
+TRUNK_TOP = 3.8
+CANOPY_CENTRE_Z = 5.0
+CANOPY_RADII = (2.3, 2.3, 2.0)
+
+
+@dataclass(frozen=True, eq=False)
+class Occluder:
+    """Textured occluder geometry, world frame relative to the scene origin.
+
+    vertices_rel (n, 3) float64, faces (m, 3) int64, uv (m, 3, 2) glTF per corner,
+    face_texture (m,) int64 into ``textures`` (0 bark, 1 leaves), textures list of uint8.
+    """
+
+    vertices_rel: np.ndarray
+    faces: np.ndarray
+    uv: np.ndarray
+    face_texture: np.ndarray
+    textures: list
+
+    @property
+    def n_faces(self) -> int:
+        return len(self.faces)
+
+
+def _trunk(segments=12, rings=4):
+    cx, cy = TREE_XY
+    ang = np.arange(segments + 1) / segments * 2 * np.pi  # seam column duplicated
+    zs = np.linspace(0.0, TRUNK_TOP, rings + 1)
+    V, UV = [], []
+    for z in zs:
+        r = TRUNK_RADIUS * (1.15 - 0.15 * z / TRUNK_TOP)
+        for k, a in enumerate(ang):
+            V.append((cx + r * np.cos(a), cy + r * np.sin(a), z))
+            UV.append((k / segments, 1.0 - z / TRUNK_TOP))
+    V, UV = np.array(V), np.array(UV)
+    n = segments + 1
+    F = []
+    for j in range(rings):
+        for k in range(segments):
+            a, b = j * n + k, j * n + k + 1
+            c, d = a + n, b + n
+            F += [(a, b, d), (a, d, c)]
+    F = np.array(F)
+    return V, F, UV[F]
+
+
+def _canopy(seed: int, subdivisions=3):
+    sphere = trimesh.creation.icosphere(subdivisions=subdivisions, radius=1.0)
+    dirs = np.asarray(sphere.vertices, np.float64)
+    rng = np.random.default_rng([seed, 903])
+    bump = np.zeros(len(dirs))
+    for _ in range(7):  # a few random low-frequency lobes
+        axis = rng.normal(size=3)
+        axis /= np.linalg.norm(axis)
+        bump += rng.uniform(0.03, 0.07) * np.cos(rng.uniform(2.0, 5.0) * dirs @ axis
+                                                 + rng.uniform(0, 2 * np.pi))
+    V = dirs * (1.0 + bump)[:, None] * np.array(CANOPY_RADII)
+    V += np.array([TREE_XY[0], TREE_XY[1], CANOPY_CENTRE_Z])
+    F = np.asarray(sphere.faces, np.int64)
+    # planar (x, z) mapping onto the tiled foliage texture: no seam
+    R = CANOPY_RADII
+    u = (V[:, 0] - (TREE_XY[0] - 1.2 * R[0])) / (2.4 * R[0])
+    v = ((CANOPY_CENTRE_Z + 1.2 * R[2]) - V[:, 2]) / (2.4 * R[2])
+    return V, F, np.stack([u, v], 1)[F]
+
+
+def build_occluder(frame: BuildingFrame, seed: int) -> Occluder:
+    """The tree in the world frame (relative to ``frame.origin``)."""
+    vt, ft, uvt = _trunk()
+    vc, fc, uvc = _canopy(seed)
+    V = np.concatenate([vt, vc])
+    F = np.concatenate([ft, fc + len(vt)])
+    UV = np.concatenate([uvt, uvc])
+    tex = np.concatenate([np.zeros(len(ft), np.int64), np.ones(len(fc), np.int64)])
+    return Occluder(frame.to_rel(V), F, UV, tex, [bark_texture(seed), leaves_texture(seed)])
