@@ -22,6 +22,7 @@ EXIT_INPUT = 2
 EXIT_NOT_BUILT = 3
 
 DEFAULT_SAMPLE_DIR = Path("gltex-sample")
+TEXEL_BUDGET = 64e6
 
 
 def _not_built(stage: str, issue: str):
@@ -74,13 +75,17 @@ def _add_demo(sub) -> None:
     p.add_argument("--dir", type=Path, default=DEFAULT_SAMPLE_DIR,
                    help=f"work directory (default ./{DEFAULT_SAMPLE_DIR})")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--mode", choices=("facade", "atlas"), default="facade")
+    p.add_argument("--no-evaluate", action="store_true",
+                   help="skip scoring against the held-out ground-truth views")
     p.set_defaults(run=_run_demo)
 
 
 def _run_demo(args) -> int:
     from gltex.demo import run_demo
 
-    return run_demo(args.dir, seed=args.seed, progress=TerminalProgress())
+    return run_demo(args.dir, seed=args.seed, mode=args.mode, evaluate=not args.no_evaluate,
+                    progress=TerminalProgress())
 
 
 # --- visibility -------------------------------------------------------------------------
@@ -138,11 +143,68 @@ def _run_visibility(args) -> int:
     return 0
 
 
+# --- texture ----------------------------------------------------------------------------
+
+def _add_texture(sub) -> None:
+    p = sub.add_parser(
+        "texture", help="texture a mesh from calibrated photos and export it",
+        description=(
+            "Texture MESH from the photos in IMAGES_DIR with the cameras of the COLMAP model "
+            "SPARSE_DIR. Façade mode (default) makes one rectified texture per planar façade "
+            "at the ground sampling distance of its best photo, combining photos robustly "
+            "(occlusions by the model are tested, objects in front that are not in the model "
+            "are voted out); atlas mode gives every triangle exactly one photo (graph-cut "
+            "MRF, no blending). Writes OUT_DIR/model.glb (always), the other --formats "
+            "(model.obj + .mtl, model.dae, model.gml, with PNG textures), "
+            "model_thumbnail.png and model.json (parameters, per-façade GSD and coverage, "
+            "photos used, colour gains, timings), all in the mesh's world frame with its "
+            "vertices and triangle order."))
+    p.add_argument("--mesh", type=Path, required=True, help="mesh file (PLY/OBJ/GLB/OFF)")
+    p.add_argument("--colmap", type=Path, required=True, help="COLMAP sparse model folder")
+    p.add_argument("--images", type=Path, required=True, help="folder of the photos")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--mode", choices=("facade", "atlas"), default="facade")
+    p.add_argument("--formats", default="glb", help="comma list of glb,obj,dae,citygml")
+    p.add_argument("--gsd", type=float, default=None,
+                   help="metres per texel (default: from the best photo of each façade)")
+    p.add_argument("--max-angle", type=float, default=85.0,
+                   help="largest viewing angle used, degrees (default 85)")
+    p.add_argument("--max-texels", type=float, default=TEXEL_BUDGET,
+                   help=f"total texel budget (default {TEXEL_BUDGET:.0e})")
+    p.add_argument("--page-size", type=int, default=4096, help="texture page side, texels")
+    p.add_argument("--no-colour-adjust", action="store_true",
+                   help="do not solve per-photo exposure gains")
+    p.add_argument("--crs", default=None, help="CRS of the world frame, e.g. EPSG:2154")
+    p.set_defaults(run=_run_texture)
+
+
+def _run_texture(args) -> int:
+    from gltex.scene import load_scene
+    from gltex.texture.output import parse_formats, write_outputs
+    from gltex.texture.pipeline import TextureOptions, texture_scene
+
+    formats = parse_formats(args.formats)
+    options = TextureOptions(mode=args.mode, gsd=args.gsd, max_angle_deg=args.max_angle,
+                             max_texels=args.max_texels, page_size=args.page_size,
+                             colour_adjust=not args.no_colour_adjust)
+    t0 = time.perf_counter()
+    scene = load_scene(args.mesh, args.colmap, args.images)
+    progress = TerminalProgress()
+    result = texture_scene(scene, options, progress=progress)
+    result.model.crs = args.crs
+    paths = write_outputs(result, args.out, formats, progress=progress)
+    r = result.report
+    print(f"textured {r['n_faces']} triangles from {r['n_photos']} photos ({args.mode} mode) "
+          f"in {time.perf_counter() - t0:.1f} s; {r['coverage_seen']:.1%} of the textured area "
+          f"seen, {r['faces_untextured']} triangles seen by no photo")
+    for kind, path in paths.items():
+        print(f"  {kind:10} {path}")
+    return 0
+
+
 # --- stages still to come ---------------------------------------------------------------
 
 _PENDING = {
-    "texture": ("projective texturing, façade or atlas mode, and exports "
-                "(--mesh MESH --colmap SPARSE_DIR --images DIR --out DIR)", "issue 4"),
     "adjust": ("bundle adjustment with tie points, GCPs, control lines and GPS", "issue 5"),
     "select": ("photo selection and texture-quality reports", "issue 6"),
     "ortho": ("true orthophotos and DSM as GeoTIFF", "issue 8"),
@@ -160,6 +222,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_demo(sub)
     _add_sample(sub)
     _add_visibility(sub)
+    _add_texture(sub)
     for name, (what, issue) in _PENDING.items():
         p = sub.add_parser(name, help=f"{what} [not built yet]",
                            description=f"{what}. Not built yet in this version ({issue}).")

@@ -58,17 +58,20 @@ void main() {
         vec3 to_cam = center[k] - v_pos;
         float cosang = dot(v_normal, normalize(to_cam));
         if (cosang < cos_max_angle) continue;
-        // shadow-map test on the 2x2 depth texels around p
+        // shadow-map test against the depth buffer interpolated bilinearly at p (1/z is
+        // affine on a triangle, so this stays right on surfaces seen at grazing angles;
+        // across an occlusion edge the mix is nearer than the far surface, which fails)
         ivec2 p0 = ivec2(floor(p));
-        float dmin = 1e30;
-        for (int dy = 0; dy < 2; ++dy)
-            for (int dx = 0; dx < 2; ++dx) {
-                ivec2 q = min(p0 + ivec2(dx, dy), ivec2(wh) - 1);
-                float d = texelFetch(depths, ivec3(q, k), 0).r;
-                dmin = min(dmin, d > 0.0 ? d : -1.0);
-            }
+        vec2 f = p - vec2(p0);
+        ivec2 p1 = min(p0 + 1, ivec2(wh) - 1);
+        float d00 = texelFetch(depths, ivec3(p0, k), 0).r;
+        float d10 = texelFetch(depths, ivec3(p1.x, p0.y, k), 0).r;
+        float d01 = texelFetch(depths, ivec3(p0.x, p1.y, k), 0).r;
+        float d11 = texelFetch(depths, ivec3(p1, k), 0).r;
+        float dmin = min(min(d00, d10), min(d01, d11));
+        float dint = mix(mix(d00, d10, f.x), mix(d01, d11, f.x), f.y);
         bool depth_test = depth_abs_bias < 1e29;  // off only for the benchmark baseline
-        if (depth_test && (dmin <= 0.0 || xc.z > dmin * (1.0 + depth_rel_bias) + depth_abs_bias))
+        if (depth_test && (dmin <= 0.0 || xc.z > dint * (1.0 + depth_rel_bias) + depth_abs_bias))
             continue;
         vec3 c = texture(photos, vec3((p + 0.5) * inv_array_size, float(k))).rgb * gain[k];
         float res = intr[k].x / xc.z / ref_res;

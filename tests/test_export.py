@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
+from gltex.mesh import gltf_to_world
 from PIL import Image
 
 from gltex.errors import InputError
@@ -111,7 +113,9 @@ def parse_glb(data: bytes):
 def test_glb_structure_and_content(model):
     gltf, bin_, read = parse_glb(build_glb(model))
     assert "KHR_materials_unlit" in gltf["extensionsUsed"]
-    node = gltf["nodes"][0]
+    root, node = gltf["nodes"]
+    assert root["children"] == [1] and "mesh" not in root
+    np.testing.assert_allclose(root["rotation"], [-np.sqrt(0.5), 0, 0, np.sqrt(0.5)])
     assert node["translation"] == model.origin.tolist() and "rotation" not in node
     extras = gltf["meshes"][0]["extras"]["gltex"]
     prims = gltf["meshes"][0]["primitives"]
@@ -139,6 +143,18 @@ def test_glb_structure_and_content(model):
     assert idx[0, 0] == idx[1, 0] and len(read(prims[p]["attributes"]["POSITION"])) == 11
 
 
+def test_glb_reloads_through_load_mesh_in_world_frame(model, tmp_path):
+    """gltex's own loader reads the .glb back as Z-up world coordinates."""
+    from gltex.mesh import load_mesh
+
+    path = export_model(model, tmp_path, "glb")["glb"]
+    mesh, _ = load_mesh(path, degenerate="keep")
+    assert mesh.n_faces == model.n_faces
+    got = np.sort(mesh.vertices[mesh.faces].reshape(-1, 3), axis=0)
+    want = np.sort(model.vertices[model.faces].reshape(-1, 3), axis=0)
+    np.testing.assert_allclose(got, want, atol=_tol(model))
+
+
 def test_glb_trimesh_round_trip(model, tmp_path):
     trimesh = pytest.importorskip("trimesh")
     path = export_model(model, tmp_path, "glb")["glb"]
@@ -151,7 +167,7 @@ def test_glb_trimesh_round_trip(model, tmp_path):
         geom = scene.geometry[name]
         face_index = geom.metadata["gltex"]["face_index"]
         fidx = face_index[p]
-        world = trimesh.transform_points(geom.vertices, transform)
+        world = gltf_to_world(trimesh.transform_points(geom.vertices, transform))
         np.testing.assert_allclose(world[geom.faces], model.vertices[model.faces[fidx]],
                                    atol=_tol(model))
         k = model.face_texture[fidx[0]]

@@ -111,7 +111,7 @@ def staged_output(main_path: str | Path) -> Iterator[Stage]:
 def encode_png(image: np.ndarray) -> bytes:
     """PNG bytes of an (H, W, 4) uint8 RGBA image (row 0 at the top). All exporters use this."""
     buf = io.BytesIO()
-    Image.fromarray(np.ascontiguousarray(image), "RGBA").save(buf, format="PNG")
+    Image.fromarray(np.ascontiguousarray(image), "RGBA").save(buf, format="PNG", compress_level=1)
     return buf.getvalue()
 
 

@@ -1,10 +1,11 @@
 """glTF 2.0 binary (.glb) export, written directly (JSON chunk + BIN chunk, PNGs embedded).
 
 Frames and units
-    gltex writes its Z-up world frame as-is: glTF's nominal frame is Y-up, but the data is not
-    rotated and no root rotation node is added, so every reader that applies node transforms
-    (trimesh included) gets back the input world coordinates. ``asset.extras.gltex.up_axis`` says
-    "Z"; a Y-up viewer shows the model lying on its back until rotated -90 degrees about X.
+    glTF is Y-up. gltex's world is Z-up, so the scene's root node carries the rotation of -90
+    degrees about X that takes world (x, y, z) to glTF (x, z, -y); viewers show the model
+    upright, and readers that apply node transforms get glTF coordinates from which
+    ``gltex.mesh.gltf_to_world`` (what ``load_mesh`` applies) gives back the input world
+    coordinates exactly as they were. ``asset.extras.gltex.up_axis`` says "Z" (the data).
     POSITION is float32 *relative* to ``model.origin``; the float64 origin is the node's
     ``translation`` (JSON numbers keep full float64 precision), so absolute UTM coordinates
     survive to float32 precision of the offsets (~1e-5 m for a 100 m building).
@@ -64,6 +65,9 @@ class _Bin:
         self.length += len(data)
         self.views.append(view)
         return len(self.views) - 1
+
+
+_SQRT_HALF = 0.7071067811865476  # rotation quaternion -90 deg about X (x, y, z, w)
 
 
 def split_corners(vertex_ids: np.ndarray, uvs: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
@@ -147,7 +151,9 @@ def build_glb(model) -> bytes:
                                        "crs": model.crs, "n_faces": model.n_faces}}},
         "scene": 0,
         "scenes": [{"nodes": [0]}],
-        "nodes": [{"name": "gltex_model", "mesh": 0,
+        "nodes": [{"name": "gltex_z_up_to_y_up", "children": [1],
+                   "rotation": [-_SQRT_HALF, 0.0, 0.0, _SQRT_HALF]},
+                  {"name": "gltex_model", "mesh": 0,
                    "translation": [float(x) for x in model.origin]}],
         "meshes": [{"name": "gltex_model", "primitives": primitives,
                     "extras": {"gltex": {"face_index": face_index,
