@@ -22,7 +22,7 @@ EXIT_INPUT = 2
 EXIT_NOT_BUILT = 3
 
 DEFAULT_SAMPLE_DIR = Path("gltex-sample")
-TEXEL_BUDGET = 64e6
+TEXEL_BUDGET = 16e6
 
 
 def _not_built(stage: str, issue: str):

@@ -47,7 +47,8 @@ class Scene:
 def load_scene(mesh_path: str | Path, colmap_dir: str | Path,
                images_dir: str | Path | None = None, *, check_photos: bool = True) -> Scene:
     """Load mesh + COLMAP model (+ photo folder), checking that they fit together."""
-    mesh, report = load_mesh(mesh_path)
+    # degenerate triangles are kept (they get no texture) so face order stays the input's
+    mesh, report = load_mesh(mesh_path, degenerate="keep")
     model = read_model(colmap_dir)
     cameras = model.cameras_list()
     if not cameras:

@@ -22,13 +22,15 @@ uniform float depth_abs_bias;
 uniform float border_px;              // weight ramps from 0 to 1 over this many pixels
 uniform float inlier_tol;             // colour distance (0..1 RGB) to the medoid kept
 uniform int robust;                   // 0: plain weighted mean
-uniform int best_only;                // 1: keep only the highest-weight sample (no blending)
+uniform int best_only;                // 1: no blending: the triangle's own photo (v_primary)
+                                      // where it sees the texel, else the heaviest sample
 uniform sampler2DArray photos;        // RGBA8, row 0 = top of the photo
 uniform sampler2DArray depths;        // R32F metric depth, 0 = nothing
 
 noperspective in vec3 v_pos;
 flat in vec3 v_normal;
 flat in uint v_mask;
+flat in uint v_primary;
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_info;   // valid/255, inliers/255, 1 = inside, best layer/255
 
@@ -120,8 +122,12 @@ void main() {
             if (wt[i] > top_w) { top_w = wt[i]; top = i; }
         }
     }
-    vec3 result = best_only == 1 ? col[robust == 0 ? heaviest : top] : acc / wsum;
+    int pick = robust == 0 ? heaviest : top;
+    for (int i = 0; i < n; ++i)
+        if (uint(lay[i]) == v_primary) pick = i;
+    vec3 result = best_only == 1 ? col[pick] : acc / wsum;
     out_color = vec4(clamp(result, 0.0, 1.0), 1.0);
-    out_info = vec4(float(n) / 255.0, float(inliers) / 255.0, 1.0,
-                    float(lay[robust == 0 ? heaviest : top]) / 255.0);
+    // alpha of info: 1 when the texel came from the triangle's own photo (or blended)
+    bool own = best_only == 0 || v_primary == 255u || uint(lay[pick]) == v_primary;
+    out_info = vec4(float(n) / 255.0, float(inliers) / 255.0, 1.0, own ? 1.0 : 0.5);
 }

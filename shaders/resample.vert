@@ -6,10 +6,13 @@ in vec2 in_texel;              // texel coordinates in the page, x right, y down
 in vec3 in_pos;                // world position minus scene origin, metres
 in vec3 in_normal;             // unit face normal (outward)
 in uint in_mask;               // bit k set: photo layer k is a candidate for this triangle
+in uint in_primary;            // layer of the triangle's own photo (atlas mode), 255 = none
 noperspective out vec3 v_pos;
 flat out vec3 v_normal;
 flat out uint v_mask;
+flat out uint v_primary;
 void main() {
+    v_primary = in_primary;
     v_pos = in_pos;
     v_normal = in_normal;
     v_mask = in_mask;

@@ -63,15 +63,39 @@ class Chart:
         return f"chart_{self.chart_id}"
 
 
+def projected_areas(cameras: list[Camera], vertices: np.ndarray, faces: np.ndarray,
+                    face: np.ndarray, img: np.ndarray) -> np.ndarray:
+    """Pixel area of the projection of triangle face[k] into photo img[k] (pinhole,
+    unclipped, ignoring occlusion), for the given (face, photo) pairs."""
+    out = np.zeros(len(face))
+    for i, cam in enumerate(cameras):
+        sel = np.nonzero(img == i)[0]
+        if sel.size == 0:
+            continue
+        px, _ = cam.project(vertices[faces[face[sel]]].reshape(-1, 3))
+        px = px.reshape(-1, 3, 2)
+        e1, e2 = px[:, 1] - px[:, 0], px[:, 2] - px[:, 0]
+        out[sel] = 0.5 * np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
+    return out
+
+
 def data_costs(vis: Visibility, centroid_obs: ColourObservations | None, gains: np.ndarray,
-               *, consistency: float = 1.0, tau: float = 40.0) -> sp.csr_matrix:
+               *, cameras: list[Camera] | None = None, vertices: np.ndarray | None = None,
+               faces: np.ndarray | None = None, consistency: float = 1.0,
+               occlusion: float = 1.0, tau: float = 40.0) -> sp.csr_matrix:
     """(n_faces, n_images) sparse data term D (only feasible entries stored, + 1e-3 so
-    that stored zeros stay stored)."""
+    that stored zeros stay stored). With cameras/vertices/faces, a photo that sees only
+    part of a triangle (the rest hidden by other geometry) pays ``occlusion`` times the
+    hidden fraction, so triangles take photos that see them whole."""
     counts = vis.pixel_counts.T.tocsr().astype(np.float64)  # faces x images
     qmax = counts.max(axis=1).toarray().ravel()
     coo = counts.tocoo()
     face, img, q = coo.row, coo.col, coo.data
     cost = 1.0 - q / np.maximum(qmax[face], 1.0)
+    if cameras is not None and occlusion > 0:
+        area = projected_areas(cameras, vertices, faces, face, img)
+        seen = np.clip(q / np.maximum(area, 1.0), 0.0, 1.0)
+        cost = cost + occlusion * np.where(area >= 4.0, 1.0 - seen, 0.0)
     if centroid_obs is not None and centroid_obs.photo and consistency > 0:
         ph = np.concatenate(centroid_obs.photo)
         fc = np.concatenate(centroid_obs.point)  # point index == face index
@@ -184,20 +208,31 @@ def layout_atlas(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
     face uvs (m, 3, 2) glTF convention, NaN where untextured)."""
     if smoothness < 0:
         raise InputError(f"smoothness must be >= 0, got {smoothness}")
-    costs = data_costs(vis, centroid_obs, gains)
+    costs = data_costs(vis, centroid_obs, gains, cameras=cameras, vertices=vertices,
+                       faces=faces)
     edges = face_adjacency(mesh)
     labels, history = alpha_expansion(costs, edges, smoothness)
     layout, charts, uvs = layout_charts(labels, edges, cameras, vertices, faces,
                                         page_size=page_size, max_texels=max_texels,
-                                        texels_per_pixel=texels_per_pixel)
+                                        texels_per_pixel=texels_per_pixel,
+                                        fallback=vis.pixel_counts)
     return layout, charts, uvs, labels, history
 
 
 def layout_charts(labels: np.ndarray, edges: np.ndarray, cameras: list[Camera],
                   vertices: np.ndarray, faces: np.ndarray, *, page_size: int = 4096,
-                  max_texels: float = 64e6, texels_per_pixel: float = 1.0):
+                  max_texels: float = 64e6, texels_per_pixel: float = 1.0,
+                  fallback: sp.spmatrix | None = None, n_fallback: int = 3):
     """Charts of a given photo-per-triangle labelling (-1 = untextured), laid out as their
-    projection into their photo and packed; returns (PageLayout, charts, uvs)."""
+    projection into their photo and packed; returns (PageLayout, charts, uvs).
+
+    ``fallback`` (n_images, n_faces) pixel counts: texels of a triangle that its own photo
+    does not see (hidden there by other geometry) take the best of the ``n_fallback``
+    other photos that see the triangle most; None leaves them as holes.
+    """
+    others = None
+    if fallback is not None:
+        others = fallback.T.tocsr()
     m = len(faces)
     same = labels[edges[:, 0]] == labels[edges[:, 1]]
     e = edges[same & (labels[edges[:, 0]] >= 0)]
@@ -234,7 +269,7 @@ def layout_charts(labels: np.ndarray, edges: np.ndarray, cameras: list[Camera],
                           np.zeros((0, 3, 2)), []), [], uvs
     placed, page_sizes = pack_shelves(np.array(dims).reshape(-1, 2), page_size)
     uvs = np.full((m, 3, 2), np.nan)
-    charts, face_l, page_l, texel_l, cand_l = [], [], [], [], []
+    charts, face_l, page_l, texel_l, cand_l, primary_l = [], [], [], [], [], []
     for cid, (g, p, lo, s) in enumerate(zip(groups, placed, origins, scales)):
         photo = int(labels[g[0]])
         texel = (corner_px[g] - lo) * s + PAD + 0.5 + np.array([p.x, p.y])
@@ -247,12 +282,19 @@ def layout_charts(labels: np.ndarray, edges: np.ndarray, cameras: list[Camera],
         face_l.append(g)
         page_l.append(np.full(len(g), p.page, np.int32))
         texel_l.append(texel)
-        cand_l.extend([(photo,)] * len(g))
+        for f in g:
+            cand = [photo]
+            if others is not None:
+                row = others.getrow(int(f))
+                order = np.argsort(-row.data, kind="stable")
+                cand += [int(j) for j in row.indices[order] if j != photo][:n_fallback]
+            cand_l.append(tuple(sorted(cand)))
+        primary_l.append(np.full(len(g), photo, np.int64))
     if not charts:
         return PageLayout([], np.zeros(0, np.int64), np.zeros(0, np.int32),
                           np.zeros((0, 3, 2)), []), [], uvs
     layout = PageLayout(page_sizes, np.concatenate(face_l), np.concatenate(page_l),
-                        np.concatenate(texel_l), cand_l)
+                        np.concatenate(texel_l), cand_l, np.concatenate(primary_l))
     return layout, charts, uvs
 
 

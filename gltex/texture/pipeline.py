@@ -43,11 +43,11 @@ class TextureOptions:
 
     mode: str = "facade"
     gsd: float | None = None
-    max_angle_deg: float = 85.0
+    max_angle_deg: float = 89.0
     colour_adjust: bool = True
     robust: bool = True
     page_size: int = 4096
-    max_texels: float = 64e6
+    max_texels: float = 16e6
     max_hole_texels: int | None = None
     unseen_rgb: tuple[int, int, int] = (255, 0, 255)
     photo_budget_bytes: int = 1_500_000_000
@@ -119,6 +119,10 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
                              options=CullingOptions(max_angle_deg=options.max_angle_deg),
                              on_buffers=on_buffers, progress=progress)
     timings["visibility_s"] = time.perf_counter() - t0
+    if vis.pixel_counts.nnz == 0:
+        raise InputError("no photo sees any triangle of the mesh: check that the COLMAP model "
+                         "and the mesh are in the same world frame", scene.mesh.source)
+    blind = [c.name for c, n in zip(cameras, vis.pixel_counts.getnnz(axis=1)) if n == 0]
     t0 = time.perf_counter()
     gains = (solve_gains(obs, len(cameras)) if options.colour_adjust
              else np.ones((len(cameras), 3)))
@@ -130,7 +134,7 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
         layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
                                              gsd=options.gsd, page_size=options.page_size,
                                              max_texels=options.max_texels)
-        resample_opts = ResampleOptions(max_angle_deg=min(options.max_angle_deg + 4, 89.5),
+        resample_opts = ResampleOptions(max_angle_deg=min(options.max_angle_deg + 0.5, 89.9),
                                         robust=options.robust)
     elif options.mode == BASELINE_MODE:
         from gltex.facades import face_adjacency
@@ -198,6 +202,7 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
         facade_of_face=seg.facade_of_face,
         facade_kinds=[f.kind for f in seg.facades], origin=scene.origin)
     report = _report(scene, seg, placed, rect_stats, gains, options, timings, cache, layers)
+    report["photos_seeing_nothing"] = blind
     if "mrf_energy" in extra:
         report["mrf_energy"] = [round(e, 3) for e in extra["mrf_energy"]]
         report["n_charts"] = len(placed)

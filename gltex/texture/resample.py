@@ -53,6 +53,8 @@ class PageLayout:
     texel       (k, 3, 2) float64 texel coordinates of its corners in its page (x right,
                 y down; texel i covers [i, i + 1)).
     candidates  list of k tuples of global photo indices (at most MAX_SAMPLES each).
+    primary     (k,) int64 the triangle's own photo (atlas mode: its texels come from it
+                wherever it sees them), -1 = none (façade mode).
     """
 
     page_sizes: list[tuple[int, int]]
@@ -60,13 +62,14 @@ class PageLayout:
     page: np.ndarray
     texel: np.ndarray
     candidates: list[tuple[int, ...]]
-    group: np.ndarray = field(default=None)  # (k,) triangles of one group share candidates
+    primary: np.ndarray | None = None
 
 
 @dataclass
 class PageResult:
     """color (H, W, 4) uint8 RGBA (alpha 255 where some photo saw the texel);
-    info (H, W, 4) uint8: samples found, inliers kept, 255 inside a triangle, best layer."""
+    info (H, W, 4) uint8: samples found, inliers kept, 255 inside a triangle, 255 when
+    the texel came from the triangle's own photo or from blending (128: from another)."""
 
     color: np.ndarray
     info: np.ndarray
@@ -154,14 +157,20 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
                     mask_of[cand] = sum(1 << layer_of[p] for p in cand)
             masks = np.array([mask_of[layout.candidates[i]] for i in batch], dtype=np.uint32)
             data = np.zeros((len(batch), 3), dtype=[("texel", "f4", 2), ("pos", "f4", 3),
-                                                    ("normal", "f4", 3), ("mask", "u4")])
+                                                    ("normal", "f4", 3), ("mask", "u4"),
+                                                    ("primary", "u4")])
             data["texel"] = layout.texel[batch]
             data["pos"] = tri_rel[batch]
             data["normal"] = nrm[batch]
             data["mask"] = masks[:, None]
+            primary = np.full(len(batch), 255, np.uint32)
+            if layout.primary is not None:
+                own = layout.primary[batch]
+                primary = np.array([layer_of.get(int(p), 255) for p in own], np.uint32)
+            data["primary"] = primary[:, None]
             vbo = ctx.buffer(data.tobytes())
-            vao = ctx.vertex_array(prog, [(vbo, "2f 3f 3f u", "in_texel", "in_pos",
-                                           "in_normal", "in_mask")])
+            vao = ctx.vertex_array(prog, [(vbo, "2f 3f 3f u u", "in_texel", "in_pos",
+                                           "in_normal", "in_mask", "in_primary")])
             layers.photos.use(0)
             layers.depths.use(1)
             vao.render(moderngl.TRIANGLES)
