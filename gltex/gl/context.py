@@ -45,6 +45,9 @@ class GLContext:
             self.ctx = moderngl.create_context(
                 standalone=True, backend="egl", require=430, device_index=device_index)
         except Exception as err:  # glcontext raises plain Exceptions with terse messages
+            if "device index" in str(err):
+                raise GLError(f"EGL device {device_index} (option or {ENV_DEVICE}) does not "
+                              f"exist: {err}") from err
             raise GLError(MISSING_EGL_HELP.format(err=err)) from err
         self._programs: dict[tuple, object] = {}
         self._compute: dict[str, object] = {}
