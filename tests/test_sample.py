@@ -288,3 +288,21 @@ def test_eval_views_are_pure_albedo(scene, gl):
         out = scene.render_gt(gl, cam)
         np.testing.assert_array_equal(out.rgb, img)
         np.testing.assert_array_equal(out.labels, faces)
+
+
+def test_colmap_model_round_trips_byte_for_byte(scene, tmp_path):
+    """The sample's COLMAP text model re-written by gltex is byte-identical, and follows
+    COLMAP's format: 1-based ids, qw >= 0, every track element names an existing 2D point."""
+    from gltex.io.colmap import write_model
+
+    src = scene.root / "sparse"
+    model = read_model(src)
+    write_model(model, tmp_path, ext=".txt")
+    for name in ("cameras.txt", "images.txt", "points3D.txt"):
+        assert (tmp_path / name).read_bytes() == (src / name).read_bytes(), name
+    assert min(model.images) >= 1 and min(model.cameras) >= 1
+    for im in model.images.values():
+        assert im.qvec_to_write()[0] >= 0
+    for p in model.points3d.values():
+        for image_id, idx in p.track:
+            assert model.images[image_id].point3d_ids[idx] == p.point3d_id
