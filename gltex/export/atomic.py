@@ -13,7 +13,6 @@ from __future__ import annotations
 import io
 import os
 import re
-import secrets
 import shutil
 import tempfile
 from contextlib import contextmanager
@@ -24,32 +23,7 @@ import numpy as np
 from PIL import Image
 
 from gltex.errors import InputError
-
-
-def _temp_name(path: Path) -> Path:
-    return path.with_name(f".{path.name}.{secrets.token_hex(6)}.tmp")
-
-
-def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
-    """Write ``data`` to ``path`` through a temporary file in the same directory + os.replace."""
-    path = Path(path)
-    tmp = _temp_name(path)
-    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_BINARY", 0), 0o666)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    return path
-
-
-def atomic_write_text(path: str | Path, text: str) -> Path:
-    """UTF-8 text version of :func:`atomic_write_bytes` (newlines written as given)."""
-    return atomic_write_bytes(path, text.encode("utf-8"))
+from gltex.io.atomic import atomic_write_bytes, atomic_write_text  # noqa: F401 (re-export)
 
 
 class Stage:

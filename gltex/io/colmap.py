@@ -21,9 +21,7 @@ as read (`ColmapImage.qvec`) and written back while they still encode ``cam_from
 
 from __future__ import annotations
 
-import os
 import struct
-import tempfile
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,6 +30,7 @@ import numpy as np
 
 from gltex.camera import Camera, Intrinsics, Pose, rotation_from_quaternion
 from gltex.errors import InputError
+from gltex.io.atomic import atomic_write_bytes
 
 DIST_NAMES = ("k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6")  # order of Intrinsics.dist
 MODELS = {  # name -> (COLMAP model id, parameter names in COLMAP order)
@@ -561,20 +560,6 @@ def _binary_files(model: ColmapModel) -> dict[str, bytes]:
 
 # --- writing -----------------------------------------------------------------------------
 
-def _atomic_write(path: Path, data: bytes):
-    """Write to a temporary file in the same directory, then rename into place."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
 def write_model(model: ColmapModel, path, ext: str = ".txt") -> list[Path]:
     """Write cameras, images, points3D as ``ext`` (".txt" or ".bin") into directory ``path``.
 
@@ -593,7 +578,7 @@ def write_model(model: ColmapModel, path, ext: str = ".txt") -> list[Path]:
     path.mkdir(parents=True, exist_ok=True)
     out = []
     for name in _FILES:
-        _atomic_write(path / f"{name}{ext}", files[name])
+        atomic_write_bytes(path / f"{name}{ext}", files[name])
         out.append(path / f"{name}{ext}")
     return out
 

@@ -264,11 +264,11 @@ def layout_charts(labels: np.ndarray, edges: np.ndarray, cameras: list[Camera],
         dims.append(np.ceil(np.ptp(p, axis=0) * s).astype(int) + 2 * PAD + 1)
         origins.append(lo)
         scales.append(s)
+    uvs = np.full((m, 3, 2), np.nan)
     if not groups:
         return PageLayout([], np.zeros(0, np.int64), np.zeros(0, np.int32),
                           np.zeros((0, 3, 2)), []), [], uvs
     placed, page_sizes = pack_shelves(np.array(dims).reshape(-1, 2), page_size)
-    uvs = np.full((m, 3, 2), np.nan)
     charts, face_l, page_l, texel_l, cand_l, primary_l = [], [], [], [], [], []
     for cid, (g, p, lo, s) in enumerate(zip(groups, placed, origins, scales)):
         photo = int(labels[g[0]])

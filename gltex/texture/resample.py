@@ -8,7 +8,7 @@ once; the photos' layer numbers go to the shader as a per-triangle bit mask.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Sequence
 
 import moderngl

@@ -7,8 +7,6 @@ culled by geometry (``culling``) and dropped: memory grows with the number of vi
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Sequence
@@ -18,6 +16,7 @@ import scipy.sparse as sp
 
 from gltex.camera import Camera
 from gltex.gl.context import GLContext
+from gltex.io.atomic import atomic_output
 from gltex.progress import ProgressFn, silent
 from gltex.visibility.buffers import CameraBuffers, LabelDepthRenderer
 from gltex.visibility.culling import CullingOptions, candidate_mask, face_geometry
@@ -66,10 +65,7 @@ class Visibility:
     def save_npz(self, path: str | Path) -> Path:
         """Write the npz the CLI documents; atomically (temporary file, then rename)."""
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".npz")
-        os.close(fd)
-        try:
+        with atomic_output(path, suffix=".npz") as tmp:
             np.savez_compressed(
                 tmp,
                 image_names=np.array(self.image_names, dtype=str),
@@ -79,10 +75,6 @@ class Visibility:
                 facade_coverage=self.facade_coverage,
                 face_areas=self.face_areas,
             )
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
         return path
 
 
