@@ -363,9 +363,9 @@ def main(argv=None) -> int:
     sizes = [_parse_size(s) for s in a.sizes.split(",") if s.strip()]
     mpx = a.width * a.height / 1e6
     print(f"photos {a.width} x {a.height} ({mpx:.1f} MP), OpenCV distortion k1=-0.12; "
-          f"GL: {a.cameras} cameras per mesh; embree: "
-          f"{'skipped' if a.skip_embree else f'the first {a.embree_cameras} of them'}; "
-          f"each method in its own process")
+          + (f"meshes {a.sizes}; GL: {a.cameras} cameras per mesh; embree: "
+             f"{'skipped' if a.skip_embree else f'the first {a.embree_cameras} of them'}; "
+             if sizes else "") + "each method in its own process")
     rows = []
     with tempfile.TemporaryDirectory() as out:
         for size in sizes:

@@ -97,11 +97,7 @@ def data_costs(vis: Visibility, centroid_obs: ColourObservations | None, gains: 
         seen = np.clip(q / np.maximum(area, 1.0), 0.0, 1.0)
         cost = cost + occlusion * np.where(area >= 4.0, 1.0 - seen, 0.0)
     if centroid_obs is not None and centroid_obs.photo and consistency > 0:
-        ph = np.concatenate(centroid_obs.photo)
-        fc = np.concatenate(centroid_obs.point)  # point index == face index
-        rgb = np.concatenate(centroid_obs.rgb) * gains[ph]
-        med = _median_per_group(fc, rgb, vis.n_faces)
-        dev = np.abs(rgb - med[fc]).max(axis=1)
+        ph, fc, dev = colour_deviation(centroid_obs, gains, vis.n_faces)
         colour = np.full(len(face), 0.5)  # unknown where the centroid itself is hidden
         key_obs = fc.astype(np.int64) * vis.n_images + ph
         key = face.astype(np.int64) * vis.n_images + img
@@ -113,6 +109,32 @@ def data_costs(vis: Visibility, centroid_obs: ColourObservations | None, gains: 
         colour[hit] = np.minimum(1.0, dev[order[pos[hit]]] / tau)
         cost = cost + consistency * colour
     return sp.csr_matrix((cost + 1e-3, (face, img)), shape=(vis.n_faces, vis.n_images))
+
+
+def colour_deviation(centroid_obs: ColourObservations, gains: np.ndarray, n_faces: int
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(photo, face, deviation) per observation: the largest channel difference (8-bit
+    units) between a photo's gain-corrected colour of a triangle's centroid and the median
+    over the photos that see that centroid."""
+    ph = np.concatenate(centroid_obs.photo)
+    fc = np.concatenate(centroid_obs.point)  # point index == face index
+    rgb = np.concatenate(centroid_obs.rgb) * gains[ph]
+    med = _median_per_group(fc, rgb, n_faces)
+    return ph, fc, np.abs(rgb - med[fc]).max(axis=1)
+
+
+def suspect_photos(centroid_obs: ColourObservations, gains: np.ndarray, n_faces: int,
+                   n_photos: int, *, tau: float = 40.0, min_views: int = 3) -> sp.csr_matrix:
+    """(n_faces, n_photos) sparse bool: photos whose colour of a triangle disagrees with
+    the median of at least ``min_views`` photos by more than ``tau`` (an object in front
+    of the surface that the model does not have, such as a tree)."""
+    if not centroid_obs.photo:
+        return sp.csr_matrix((n_faces, n_photos), dtype=bool)
+    ph, fc, dev = colour_deviation(centroid_obs, gains, n_faces)
+    views = np.bincount(fc, minlength=n_faces)
+    bad = (dev > tau) & (views[fc] >= min_views)
+    return sp.csr_matrix((np.ones(int(bad.sum()), bool), (fc[bad], ph[bad])),
+                         shape=(n_faces, n_photos))
 
 
 def _median_per_group(group: np.ndarray, values: np.ndarray, n_groups: int) -> np.ndarray:

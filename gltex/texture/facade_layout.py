@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sp
 
 from gltex.camera import Camera
 from gltex.facades import FacadeSegmentation
@@ -70,11 +71,36 @@ def facade_photo_gsd(vis: Visibility, cameras: list[Camera], vertices: np.ndarra
         return np.where(wsum.reshape(n_facades, -1) > 0, depth / fx, np.inf)
 
 
+def triangle_candidates(vis: Visibility, faces_of: np.ndarray, fallback: tuple[int, ...],
+                        suspect: sp.csr_matrix | None = None,
+                        max_candidates: int = MAX_SAMPLES) -> list[tuple[int, ...]]:
+    """Candidate photos of each triangle: the ``max_candidates`` photos that see it with
+    the most pixels, leaving out photos flagged in ``suspect`` (faces x photos: their
+    colour of the triangle disagrees with the other photos) unless no other photo sees
+    it. Triangles no photo sees get the façade's ``fallback`` set."""
+    counts = vis.pixel_counts.T.tocsr()[faces_of]
+    sus = suspect[faces_of] if suspect is not None else None
+    out = []
+    for k in range(len(faces_of)):
+        row = counts.getrow(k)
+        if row.nnz == 0:
+            out.append(fallback)
+            continue
+        photos, score = row.indices, row.data
+        if sus is not None:
+            good = ~np.isin(photos, sus.getrow(k).indices)
+            if good.any():
+                photos, score = photos[good], score[good]
+        order = np.argsort(-score, kind="stable")[:max_candidates]
+        out.append(tuple(sorted(int(i) for i in photos[order])))
+    return out
+
+
 def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camera],
                    vertices: np.ndarray, faces: np.ndarray, *, gsd: float | None = None,
                    page_size: int = 4096, max_texels: float = 64e6,
-                   max_candidates: int = MAX_SAMPLES) -> tuple[PageLayout, list[FacadeTexture],
-                                                               np.ndarray]:
+                   max_candidates: int = MAX_SAMPLES, suspect: sp.csr_matrix | None = None
+                   ) -> tuple[PageLayout, list[FacadeTexture], np.ndarray]:
     """Place every façade seen by some photo into texture pages.
 
     Returns the PageLayout for ``resample_pages``, per-façade placements and the face
@@ -127,7 +153,7 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
         face_l.append(fi)
         page_l.append(np.full(len(fi), p.page, np.int32))
         texel_l.append(texel)
-        cand_l.extend([cand] * len(fi))
+        cand_l.extend(triangle_candidates(vis, fi, cand, suspect, max_candidates))
     layout = PageLayout(page_sizes, np.concatenate(face_l).astype(np.int64),
                         np.concatenate(page_l), np.concatenate(texel_l), cand_l)
     return layout, textures, uvs

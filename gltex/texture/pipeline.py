@@ -104,10 +104,9 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
     t0 = time.perf_counter()
     pts, pts_face = sample_surface_points(vertices, faces, options.colour_points)
     obs = ColourObservations(pts, pts_face)
-    centroid_obs = None
-    if options.mode == "atlas":  # photo-consistency of each triangle's centroid colour
-        centroid_obs = ColourObservations(vertices[faces].mean(axis=1),
-                                          np.arange(len(faces), dtype=np.int64))
+    # photo-consistency of each triangle's centroid colour across the photos that see it
+    centroid_obs = ColourObservations(vertices[faces].mean(axis=1),
+                                      np.arange(len(faces), dtype=np.int64))
 
     def on_buffers(i, cam, buf):
         if options.colour_adjust:
@@ -131,9 +130,13 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
     t0 = time.perf_counter()
     extra = {}
     if options.mode == "facade":
+        from gltex.texture.atlas import suspect_photos
+
+        suspect = suspect_photos(centroid_obs, gains, len(faces), len(cameras))
         layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
                                              gsd=options.gsd, page_size=options.page_size,
-                                             max_texels=options.max_texels)
+                                             max_texels=options.max_texels, suspect=suspect)
+        extra["suspect_pairs"] = int(suspect.nnz)
         resample_opts = ResampleOptions(max_angle_deg=min(options.max_angle_deg + 0.5, 89.9),
                                         robust=options.robust)
     elif options.mode == BASELINE_MODE:
@@ -203,6 +206,8 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
         facade_kinds=[f.kind for f in seg.facades], origin=scene.origin)
     report = _report(scene, seg, placed, rect_stats, gains, options, timings, cache, layers)
     report["photos_seeing_nothing"] = blind
+    if "suspect_pairs" in extra:
+        report["inconsistent_photo_triangle_pairs"] = extra["suspect_pairs"]
     if "mrf_energy" in extra:
         report["mrf_energy"] = [round(e, 3) for e in extra["mrf_energy"]]
         report["n_charts"] = len(placed)
