@@ -29,7 +29,7 @@ uniform sampler2DArray depths;        // R32F metric depth, 0 = nothing
 
 noperspective in vec3 v_pos;
 flat in vec3 v_normal;
-flat in uint v_mask;
+flat in uvec2 v_layers;
 flat in uint v_primary;
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_info;   // valid/255, inliers/255, 1 = inside, best layer/255
@@ -48,8 +48,12 @@ void main() {
     float wt[MAX_SAMPLES];
     int lay[MAX_SAMPLES];
     int n = 0;
-    for (int k = 0; k < MAX_LAYERS && n < MAX_SAMPLES; ++k) {
-        if ((v_mask & (1u << uint(k))) == 0u) continue;
+    // the triangle's candidate layers (the same for every fragment of the triangle, so the
+    // loop does not diverge): byte i of v_layers, 255 ends the list
+    for (int i = 0; i < MAX_SAMPLES; ++i) {
+        uint word = i < 4 ? v_layers.x : v_layers.y;
+        int k = int((word >> (8u * uint(i % 4))) & 255u);
+        if (k == 255) break;
         vec3 xc = (view[k] * vec4(v_pos, 1.0)).xyz;
         if (xc.z <= 1e-6) continue;
         vec2 xy = xc.xy / xc.z;

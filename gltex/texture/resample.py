@@ -3,7 +3,7 @@
 Input is a *layout*: for every textured triangle, its page, the texel coordinates of its
 corners in that page and the (global) photo indices that are its candidates. Triangles
 are drawn in batches whose candidate photos are all resident in ``PhotoLayers`` at
-once; the photos' layer numbers go to the shader as a per-triangle bit mask.
+once; the photos' layer numbers go to the shader as a per-triangle list of bytes.
 """
 
 from __future__ import annotations
@@ -150,27 +150,27 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
             fbo.viewport = (0, 0, pw, ph)
             ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
             _set_camera_uniforms(prog, cameras, layer_of, capacity, origin, gains)
-            mask_of = {}
+            packed_of = {}
             for i in batch:
                 cand = layout.candidates[i]
-                if cand not in mask_of:
-                    mask_of[cand] = sum(1 << layer_of[p] for p in cand)
-            masks = np.array([mask_of[layout.candidates[i]] for i in batch], dtype=np.uint32)
+                if cand not in packed_of:
+                    packed_of[cand] = _pack_layers([layer_of[p] for p in cand])
+            packed = np.array([packed_of[layout.candidates[i]] for i in batch], dtype=np.uint32)
             data = np.zeros((len(batch), 3), dtype=[("texel", "f4", 2), ("pos", "f4", 3),
-                                                    ("normal", "f4", 3), ("mask", "u4"),
+                                                    ("normal", "f4", 3), ("layers", "u4", 2),
                                                     ("primary", "u4")])
             data["texel"] = layout.texel[batch]
             data["pos"] = tri_rel[batch]
             data["normal"] = nrm[batch]
-            data["mask"] = masks[:, None]
+            data["layers"] = packed[:, None, :]
             primary = np.full(len(batch), 255, np.uint32)
             if layout.primary is not None:
                 own = layout.primary[batch]
                 primary = np.array([layer_of.get(int(p), 255) for p in own], np.uint32)
             data["primary"] = primary[:, None]
             vbo = ctx.buffer(data.tobytes())
-            vao = ctx.vertex_array(prog, [(vbo, "2f 3f 3f u u", "in_texel", "in_pos",
-                                           "in_normal", "in_mask", "in_primary")])
+            vao = ctx.vertex_array(prog, [(vbo, "2f 3f 3f 2u u", "in_texel", "in_pos",
+                                           "in_normal", "in_layers", "in_primary")])
             layers.photos.use(0)
             layers.depths.use(1)
             vao.render(moderngl.TRIANGLES)
@@ -185,6 +185,13 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
         info.release()
         progress("resample pages", page_index + 1, len(layout.page_sizes))
     return results
+
+
+def _pack_layers(layers: list[int]) -> tuple[int, int]:
+    """Up to 8 layer numbers as bytes of two uints (255 = end of list), as the shader
+    reads them."""
+    b = list(layers[:MAX_SAMPLES]) + [255] * (8 - min(len(layers), MAX_SAMPLES))
+    return (b[0] | b[1] << 8 | b[2] << 16 | b[3] << 24, b[4] | b[5] << 8 | b[6] << 16 | b[7] << 24)
 
 
 def _batches(tris: np.ndarray, candidates: list[tuple[int, ...]], layers: PhotoLayers):
