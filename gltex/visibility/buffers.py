@@ -8,13 +8,15 @@ Contract (for every photo, at its full resolution, for the *distorted* photo):
 
 Distortion: OpenGL rasterises pinhole projections only. A photo with lens distortion is
 rendered into an undistorted *canvas* (``gltex.canvas``): the pinhole image with the
-photo's focal lengths, grown by a margin so it covers every distorted pixel. Labels are
-resampled into the photo through the distortion map with nearest neighbour; where the
-2 x 2 canvas pixels around the pixel's ray disagree (near triangle edges), the ray is
-intersected with each of those triangles and the nearest hit wins, so each photo pixel
-gets the triangle its own ray hits (``refine_edges``). Depth is then recomputed exactly:
-the pixel's ray (iterative undistortion) intersected with the plane of its labelled
-triangle, so depth is exact for the triangle the pixel was given.
+photo's focal lengths, grown by a margin so it covers every distorted pixel. A second GPU
+pass over the photo's pixels (``shaders/resolve_labels.frag``) then gives each pixel the
+triangle its own ray hits: the ray map holds the canvas position of every pixel's ray;
+where the 2 x 2 canvas texels around it agree their label is taken, near triangle edges
+the ray is intersected with each candidate triangle (and, if none is hit, with their
+edge neighbours) and the nearest hit wins. Depth is the exact camera-z of the ray on the
+triangle's plane. The same pass counts the pixels of every triangle (atomic counters),
+so visibility never has to read the label image back. Without distortion the canvas is
+the photo and the pass only counts.
 
 Large scene coordinates: vertices go to the GPU as float32 *relative to the scene
 origin* (float64), with the pose transformed to match (``Pose.relative_to``).
@@ -28,19 +30,22 @@ import moderngl
 import numpy as np
 
 from gltex.camera import Camera, gl_matrix_bytes, gl_projection
-from gltex.canvas import NEAREST, Canvas, make_canvas
+from gltex.canvas import Canvas, make_canvas
 from gltex.errors import InputError
 from gltex.gl.context import GLContext
 
 
 @dataclass(frozen=True, eq=False)
 class CameraBuffers:
-    """Label and depth buffers of one photo (see the module docstring for the contract)."""
+    """Label and depth buffers of one photo (see the module docstring for the contract);
+    counts (n_faces,) int64: pixels of each triangle in the photo (before any culling).
+    labels / depth are None when not asked for."""
 
-    labels: np.ndarray
+    labels: np.ndarray | None
     depth: np.ndarray | None
     near: float
     far: float
+    counts: np.ndarray | None = None
 
 
 class LabelDepthRenderer:
@@ -76,7 +81,14 @@ class LabelDepthRenderer:
         self._fbo_size = None
         self._attachments = ()
         self._canvases: dict[tuple, Canvas] = {}
-        self._floors: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._ray_maps: dict[int, object] = {}  # id(canvas) -> RG32F texture
+        self._photo_fbo = None
+        self._photo_size = None
+        self._photo_attachments = ()
+        self._resolve = gl.program("fullscreen.vert", "resolve_labels.frag")
+        self._resolve_vao = ctx.vertex_array(self._resolve, [])
+        self._counts = ctx.buffer(reserve=(self.n_faces + 1) * 4)
+        self._adjacency = ctx.buffer(edge_neighbours(self.faces).astype(np.int32).tobytes())
         lo, hi = vertices.min(0), vertices.max(0)
         self._bbox_corners = np.array([[x, y, z] for x in (lo[0], hi[0])
                                        for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
@@ -89,6 +101,8 @@ class LabelDepthRenderer:
             ctx = self.gl.ctx
             labels = ctx.texture(size, 1, dtype="u4")
             depth = ctx.texture(size, 1, dtype="f4")
+            for tex in (labels, depth):  # read with texelFetch by the resolve pass
+                tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
             zbuf = ctx.depth_renderbuffer(size)
             self._fbo = ctx.framebuffer(color_attachments=[labels, depth], depth_attachment=zbuf)
             self._attachments = (labels, depth, zbuf)
@@ -102,9 +116,40 @@ class LabelDepthRenderer:
                 a.release()
         self._fbo, self._fbo_size, self._attachments = None, None, ()
 
+    def _photo_framebuffer(self, size: tuple[int, int]):
+        if self._photo_size != size:
+            if self._photo_fbo is not None:
+                self._photo_fbo.release()
+                for a in self._photo_attachments:
+                    a.release()
+            ctx = self.gl.ctx
+            labels = ctx.texture(size, 1, dtype="u4")
+            depth = ctx.texture(size, 1, dtype="f4")
+            self._photo_fbo = ctx.framebuffer(color_attachments=[labels, depth])
+            self._photo_attachments = (labels, depth)
+            self._photo_size = size
+        return self._photo_fbo
+
+    def _ray_map(self, canvas: Canvas):
+        key = id(canvas)
+        if key not in self._ray_maps:
+            W, H = canvas.photo.size
+            data = np.dstack([canvas.map_x, canvas.map_y]).astype(np.float32)
+            tex = self.gl.ctx.texture((W, H), 2, data.tobytes(), dtype="f4")
+            tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            self._ray_maps[key] = tex
+        return self._ray_maps[key]
+
     def release(self):
         self._release_fbo()
-        for obj in (self._vao, self._ibo, self._vbo):
+        if self._photo_fbo is not None:
+            self._photo_fbo.release()
+            for a in self._photo_attachments:
+                a.release()
+        for tex in self._ray_maps.values():
+            tex.release()
+        for obj in (self._vao, self._ibo, self._vbo, self._resolve_vao, self._counts,
+                    self._adjacency):
             obj.release()
 
     def __enter__(self):
@@ -121,6 +166,9 @@ class LabelDepthRenderer:
         if key not in self._canvases:
             if len(self._canvases) > 8:
                 self._canvases.clear()
+                for tex in self._ray_maps.values():
+                    tex.release()
+                self._ray_maps.clear()
             self._canvases[key] = make_canvas(intr, scale=self.canvas_scale)
         return self._canvases[key]
 
@@ -135,9 +183,12 @@ class LabelDepthRenderer:
 
     # --- rendering ------------------------------------------------------------------------
 
-    def render_canvas(self, camera: Camera) -> tuple[np.ndarray, np.ndarray, Canvas, float,
-                                                     float]:
-        """Labels and depth in the camera's undistorted canvas (H', W')."""
+    def render_canvas(self, camera: Camera, *, read: bool = True):
+        """Raster pass into the camera's undistorted canvas (H', W').
+
+        Returns (labels, depth, canvas, near, far); labels/depth are None unless ``read``
+        (they stay on the GPU for the resolve pass).
+        """
         canvas = self.canvas_for(camera)
         near, far = self.near_far(camera)
         size = canvas.intrinsics.size
@@ -153,126 +204,73 @@ class LabelDepthRenderer:
         self._prog["projection"].write(gl_matrix_bytes(gl_projection(canvas.intrinsics, near,
                                                                      far)))
         self._vao.render(moderngl.TRIANGLES)
-        w, h = size
-        labels = np.frombuffer(fbo.read(attachment=0, components=1, dtype="u4"),
-                               np.uint32).reshape(h, w)
-        depth = np.frombuffer(fbo.read(attachment=1, components=1, dtype="f4"),
-                              np.float32).reshape(h, w)
+        labels = depth = None
+        if read:
+            w, h = size
+            labels = np.frombuffer(fbo.read(attachment=0, components=1, dtype="u4"),
+                                   np.uint32).reshape(h, w)
+            depth = np.frombuffer(fbo.read(attachment=1, components=1, dtype="f4"),
+                                  np.float32).reshape(h, w)
         return labels, depth, canvas, near, far
 
-    def render(self, camera: Camera, *, with_depth: bool = True) -> CameraBuffers:
-        """Label (and depth) buffers of the distorted photo; see the module docstring."""
-        labels_c, depth_c, canvas, near, far = self.render_canvas(camera)
-        if canvas.is_identity:
-            return CameraBuffers(labels_c.copy(), depth_c.copy() if with_depth else None,
-                                 near, far)
-        labels = canvas.to_photo(labels_c, NEAREST)
-        self.refine_edges(camera, labels, labels_c, canvas)
-        depth = None
+    def render(self, camera: Camera, *, with_depth: bool = True, with_labels: bool = True,
+               count: bool = False) -> CameraBuffers:
+        """Buffers of the distorted photo (see the module docstring); ``count`` also
+        returns the per-triangle pixel counts."""
+        _, _, canvas, near, far = self.render_canvas(camera, read=False)
+        ctx = self.gl.ctx
+        prog = self._resolve
+        W, H = camera.intrinsics.size
+        fbo = self._photo_framebuffer((W, H))
+        fbo.use()
+        fbo.viewport = (0, 0, W, H)
+        ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
+        canvas_labels, canvas_depth = self._attachments[0], self._attachments[1]
+        canvas_labels.use(0)
+        canvas_depth.use(1)
+        prog["canvas_labels"].value = 0
+        prog["canvas_depth"].value = 1
+        identity = canvas.is_identity
+        if not identity:
+            self._ray_map(canvas).use(2)
+            prog["ray_map"].value = 2
+        ci = canvas.intrinsics
+        prog["identity"].value = int(identity)
+        prog["use_adjacency"].value = 1
+        prog["canvas_k"].value = (ci.fx, ci.fy, ci.cx, ci.cy)
+        prog["view"].write(gl_matrix_bytes(camera.pose.relative_to(self.origin).matrix))
+        self._vbo.bind_to_storage_buffer(0)
+        self._ibo.bind_to_storage_buffer(1)
+        self._counts.clear()
+        self._counts.bind_to_storage_buffer(2)
+        self._adjacency.bind_to_storage_buffer(3)
+        self._resolve_vao.render(moderngl.TRIANGLES, vertices=3)
+        counts = labels = depth = None
+        if count:
+            ctx.memory_barrier()
+            counts = np.frombuffer(self._counts.read(), np.uint32)[1:].astype(np.int64)
+        if with_labels:
+            labels = np.frombuffer(fbo.read(attachment=0, components=1, dtype="u4"),
+                                   np.uint32).reshape(H, W).copy()
         if with_depth:
-            depth = self.exact_depth(camera, labels, canvas)
-            # Where the nearest canvas pixel gave a triangle that the ray only grazes,
-            # the plane intersection runs off; keep the canvas depth there.
-            nearest = canvas.to_photo(depth_c, NEAREST)
-            off = np.abs(depth - nearest) > 0.05 * nearest
-            depth[off] = nearest[off]
-        return CameraBuffers(labels, depth, near, far)
-
-    def refine_edges(self, camera: Camera, labels: np.ndarray, labels_c: np.ndarray,
-                     canvas: Canvas) -> None:
-        """Fix, in place, photo pixels near triangle edges of the canvas.
-
-        Where the 2 x 2 canvas pixels around a photo pixel's ray carry different labels,
-        the nearest one may be the wrong triangle. For those pixels the ray (camera frame,
-        undistorted direction (x, y, 1)) is intersected with each of the (up to four)
-        candidate triangles, Moller-Trumbore, and the nearest hit wins; if none is hit
-        (the ray passes a gap between them) the nearest-neighbour label stays.
-        """
-        x0, y0 = self._floor_maps(canvas)
-        # canvas 2x2 blocks (top-left corner at each pixel) whose labels are not uniform
-        block = np.zeros(labels_c.shape, bool)
-        tl = labels_c[:-1, :-1]
-        block[:-1, :-1] = ((tl != labels_c[:-1, 1:]) | (tl != labels_c[1:, :-1])
-                           | (tl != labels_c[1:, 1:]))
-        rows, cols = np.nonzero(block[y0, x0])
-        if rows.size == 0:
-            return
-        bx, by = x0[rows, cols], y0[rows, cols]
-        cand = np.stack([labels_c[by, bx], labels_c[by, bx + 1], labels_c[by + 1, bx],
-                         labels_c[by + 1, bx + 1]], axis=-1).astype(np.int64)  # face + 1
-        ci = canvas.intrinsics
-        d = np.stack([(canvas.map_x[rows, cols] - ci.cx) / ci.fx,
-                      (canvas.map_y[rows, cols] - ci.cy) / ci.fy,
-                      np.ones(rows.size)], axis=1)
-        best_t = np.full(rows.size, np.inf)
-        best = labels[rows, cols].astype(np.int64)
-        found = np.zeros(rows.size, bool)
-        v_cam = camera.pose.transform(self.vertices)
-        for j in range(4):
-            lab = cand[:, j]
-            ok = lab > 0
-            if not ok.any():
-                continue
-            idx = np.nonzero(ok)[0]
-            t = _ray_triangle(d[idx], v_cam[self.faces[lab[idx] - 1]])
-            better = t < best_t[idx]
-            best_t[idx[better]] = t[better]
-            best[idx[better]] = lab[idx[better]]
-            found[idx[better]] = True
-        labels[rows[found], cols[found]] = best[found].astype(np.uint32)
-
-    def _floor_maps(self, canvas: Canvas) -> tuple[np.ndarray, np.ndarray]:
-        """Integer canvas pixel (x0, y0) of the 2x2 block around each photo pixel's ray."""
-        key = id(canvas)
-        if key not in self._floors:
-            ch, cw = canvas.intrinsics.height, canvas.intrinsics.width
-            if len(self._floors) >= len(self._canvases) + 1:
-                self._floors.clear()
-            self._floors[key] = (
-                np.clip(np.floor(canvas.map_x), 0, cw - 2).astype(np.int32),
-                np.clip(np.floor(canvas.map_y), 0, ch - 2).astype(np.int32))
-        return self._floors[key]
-
-    def exact_depth(self, camera: Camera, labels: np.ndarray, canvas: Canvas) -> np.ndarray:
-        """Camera-z depth (H, W) float32 of each pixel's ray on its labelled triangle.
-
-        The ray through photo pixel p has undistorted direction (x, y, 1) in the camera
-        frame (recovered from the distortion map); the triangle plane n.X = c in the
-        camera frame gives depth z = c / (n . (x, y, 1)).
-        """
-        tri = camera.pose.transform(self.vertices)[self.faces]
-        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-        c = np.einsum("ij,ij->i", n, tri[:, 0])
-        ci = canvas.intrinsics
-        depth = np.zeros(labels.shape, np.float32)
-        rows = max(1, 2_000_000 // labels.shape[1])
-        for r0 in range(0, labels.shape[0], rows):
-            lab = labels[r0:r0 + rows]
-            hit = lab > 0
-            f = lab[hit].astype(np.int64) - 1
-            x = (canvas.map_x[r0:r0 + rows][hit] - ci.cx) / ci.fx
-            y = (canvas.map_y[r0:r0 + rows][hit] - ci.cy) / ci.fy
-            denom = n[f, 0] * x + n[f, 1] * y + n[f, 2]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                z = np.where(np.abs(denom) > 1e-30, c[f] / denom, 0.0)
-            block = depth[r0:r0 + rows]
-            block[hit] = z
-        return depth
+            depth = np.frombuffer(fbo.read(attachment=1, components=1, dtype="f4"),
+                                  np.float32).reshape(H, W).copy()
+        return CameraBuffers(labels, depth, near, far, counts)
 
 
-def _ray_triangle(d: np.ndarray, tri: np.ndarray, eps: float = 1e-12) -> np.ndarray:
-    """Ray parameter t (k,) of rays from the origin along d (k, 3) hitting triangles
-    tri (k, 3, 3) (Moller-Trumbore, both sides); inf where they miss."""
-    e1 = tri[:, 1] - tri[:, 0]
-    e2 = tri[:, 2] - tri[:, 0]
-    p = np.cross(d, e2)
-    det = np.einsum("ij,ij->i", e1, p)
-    ok = np.abs(det) > eps
-    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
-    s = -tri[:, 0]
-    u = np.einsum("ij,ij->i", s, p) * inv
-    q = np.cross(s, e1)
-    v = np.einsum("ij,ij->i", d, q) * inv
-    t = np.einsum("ij,ij->i", e2, q) * inv
-    hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0)
-    return np.where(hit, t, np.inf)
+def edge_neighbours(faces: np.ndarray) -> np.ndarray:
+    """(m, 3) int64: for each triangle, the triangle across each of its edges (by vertex
+    index), -1 at open edges; an edge shared by more than two faces keeps one of them."""
+    m = len(faces)
+    f = np.asarray(faces, dtype=np.int64)
+    edges = np.sort(np.stack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]], axis=1), axis=2)
+    key = edges[..., 0] * (int(f.max()) + 1) + edges[..., 1]  # (m, 3)
+    flat = key.ravel()
+    order = np.argsort(flat, kind="stable")
+    sk = flat[order]
+    out = np.full(3 * m, -1, np.int64)
+    same_next = np.nonzero(sk[1:] == sk[:-1])[0]
+    a, b = order[same_next], order[same_next + 1]
+    out[a] = b // 3
+    out[b] = a // 3
+    return out.reshape(m, 3)

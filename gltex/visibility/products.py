@@ -107,8 +107,9 @@ def compute_visibility(gl: GLContext, vertices: np.ndarray, faces: np.ndarray,
     facade_seen_area = np.zeros((n_facades, len(cameras)))
     with LabelDepthRenderer(gl, vertices, faces, origin, canvas_scale=canvas_scale) as rend:
         for i, cam in enumerate(cameras):
-            buf = rend.render(cam, with_depth=with_depth)
-            counts = np.bincount(buf.labels.ravel(), minlength=m + 1)[1:]
+            buf = rend.render(cam, with_depth=with_depth, with_labels=on_buffers is not None,
+                              count=True)
+            counts = buf.counts
             counts[~candidate_mask(cam.center, centroids, normals, options)] = 0
             nz = np.nonzero(counts)[0]
             rows.append(np.full(nz.size, i, np.int32))

@@ -1,0 +1,108 @@
+#version 430
+// Photo-pixel pass after the canvas raster (see gltex/visibility/buffers.py):
+// each pixel of the distorted photo takes the triangle its own ray hits.
+// The ray map gives the canvas position of the pixel's ray; where the 2x2 canvas texels
+// around it carry one label, that label is right; near edges the ray is intersected with
+// each candidate triangle (and, when none is hit, their edge neighbours) and the nearest
+// hit wins. Depth is the exact camera-z of the hit on that triangle's plane.
+// Every pixel's label is counted into counts[label] (index 0 = nothing).
+
+uniform usampler2D canvas_labels;   // R32UI canvas labels, face + 1
+uniform sampler2D canvas_depth;     // R32F canvas depth (identity mode)
+uniform sampler2D ray_map;          // RG32F canvas coordinates of each photo pixel's ray
+uniform mat4 view;                  // cam_from_world for origin-relative positions
+uniform vec4 canvas_k;              // canvas fx, fy, cx, cy
+uniform int identity;               // 1: the canvas is the photo (no distortion)
+uniform int use_adjacency;
+
+layout(std430, binding = 0) readonly buffer Positions { float pos[]; };
+layout(std430, binding = 1) readonly buffer Faces { uint idx[]; };
+layout(std430, binding = 2) buffer Counts { uint counts[]; };
+layout(std430, binding = 3) readonly buffer Adjacency { int adj[]; };
+
+layout(location = 0) out uint out_label;
+layout(location = 1) out float out_depth;
+
+vec3 vertex_cam(uint v) {
+    return (view * vec4(pos[3u * v], pos[3u * v + 1u], pos[3u * v + 2u], 1.0)).xyz;
+}
+
+// ray parameter along d (d.z = 1, so t is camera z) of the hit on face f, or -1
+float hit(uint f, vec3 d, bool plane_only) {
+    vec3 a = vertex_cam(idx[3u * f]);
+    vec3 b = vertex_cam(idx[3u * f + 1u]);
+    vec3 c = vertex_cam(idx[3u * f + 2u]);
+    vec3 e1 = b - a, e2 = c - a;
+    if (plane_only) {
+        vec3 n = cross(e1, e2);
+        float den = dot(n, d);
+        return abs(den) > 1e-20 ? dot(n, a) / den : -1.0;
+    }
+    vec3 p = cross(d, e2);
+    float det = dot(e1, p);
+    if (abs(det) < 1e-20) return -1.0;
+    float inv = 1.0 / det;
+    vec3 s = -a;
+    float u = dot(s, p) * inv;
+    vec3 q = cross(s, e1);
+    float v = dot(d, q) * inv;
+    float t = dot(e2, q) * inv;
+    float eps = 1e-6;
+    if (u < -eps || v < -eps || u + v > 1.0 + eps || t <= 0.0) return -1.0;
+    return t;
+}
+
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    uint label;
+    float depth = 0.0;
+    if (identity == 1) {
+        label = texelFetch(canvas_labels, px, 0).r;
+        depth = texelFetch(canvas_depth, px, 0).r;
+    } else {
+        vec2 m = texelFetch(ray_map, px, 0).rg;
+        ivec2 size = textureSize(canvas_labels, 0);
+        ivec2 b = clamp(ivec2(floor(m)), ivec2(0), size - 2);
+        uint cand[4] = uint[4](texelFetch(canvas_labels, b, 0).r,
+                               texelFetch(canvas_labels, b + ivec2(1, 0), 0).r,
+                               texelFetch(canvas_labels, b + ivec2(0, 1), 0).r,
+                               texelFetch(canvas_labels, b + ivec2(1, 1), 0).r);
+        ivec2 nb = clamp(ivec2(floor(m + 0.5)), ivec2(0), size - 1);
+        label = texelFetch(canvas_labels, nb, 0).r;
+        vec3 d = vec3((m.x - canvas_k.z) / canvas_k.x, (m.y - canvas_k.w) / canvas_k.y, 1.0);
+        bool uniform_block = cand[0] == cand[1] && cand[0] == cand[2] && cand[0] == cand[3];
+        if (!uniform_block) {
+            float best = 1e30;
+            uint found = 0u;
+            for (int i = 0; i < 4; ++i) {
+                uint l = cand[i];
+                if (l == 0u) continue;
+                bool seen = false;
+                for (int j = 0; j < i; ++j) seen = seen || cand[j] == l;
+                if (seen) continue;
+                float t = hit(l - 1u, d, false);
+                if (t > 0.0 && t < best) { best = t; found = l; }
+            }
+            if (found == 0u && use_adjacency == 1) {
+                for (int i = 0; i < 4; ++i) {
+                    uint l = cand[i];
+                    if (l == 0u) continue;
+                    for (int e = 0; e < 3; ++e) {
+                        int g = adj[3 * int(l - 1u) + e];
+                        if (g < 0) continue;
+                        float t = hit(uint(g), d, false);
+                        if (t > 0.0 && t < best) { best = t; found = uint(g) + 1u; }
+                    }
+                }
+            }
+            if (found != 0u) label = found;
+        }
+        if (label != 0u) {
+            float t = hit(label - 1u, d, true);
+            depth = t > 0.0 ? t : 0.0;
+        }
+    }
+    atomicAdd(counts[label], 1u);
+    out_label = label;
+    out_depth = depth;
+}
