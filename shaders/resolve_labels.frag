@@ -10,12 +10,13 @@
 uniform usampler2D canvas_labels;   // R32UI canvas labels, face + 1
 uniform sampler2D canvas_depth;     // R32F canvas depth (identity mode)
 uniform sampler2D ray_map;          // RG32F canvas coordinates of each photo pixel's ray
-uniform mat4 view;                  // cam_from_world for origin-relative positions
 uniform vec4 canvas_k;              // canvas fx, fy, cx, cy
-uniform int identity;               // 1: the canvas is the photo (no distortion)
-uniform int use_adjacency;
+// Variants are #defines (IDENTITY: the canvas is the photo; ADJACENCY: also test edge
+// neighbours; DEPTH: exact depth; COUNTS: atomic counters), not uniforms: a software
+// rasteriser runs both sides of a branch for a whole SIMD group, so a runtime switch costs
+// as much as the work it skips.
 
-layout(std430, binding = 0) readonly buffer Positions { float pos[]; };
+layout(std430, binding = 0) readonly buffer Positions { float pos[]; };  // camera frame
 layout(std430, binding = 1) readonly buffer Faces { uint idx[]; };
 layout(std430, binding = 2) buffer Counts { uint counts[]; };
 layout(std430, binding = 3) readonly buffer Adjacency { int adj[]; };
@@ -24,7 +25,7 @@ layout(location = 0) out uint out_label;
 layout(location = 1) out float out_depth;
 
 vec3 vertex_cam(uint v) {
-    return (view * vec4(pos[3u * v], pos[3u * v + 1u], pos[3u * v + 2u], 1.0)).xyz;
+    return vec3(pos[3u * v], pos[3u * v + 1u], pos[3u * v + 2u]);
 }
 
 // ray parameter along d (d.z = 1, so t is camera z) of the hit on face f, or -1
@@ -56,10 +57,11 @@ void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     uint label;
     float depth = 0.0;
-    if (identity == 1) {
-        label = texelFetch(canvas_labels, px, 0).r;
-        depth = texelFetch(canvas_depth, px, 0).r;
-    } else {
+#ifdef IDENTITY
+    label = texelFetch(canvas_labels, px, 0).r;
+    depth = texelFetch(canvas_depth, px, 0).r;
+#else
+    {
         vec2 m = texelFetch(ray_map, px, 0).rg;
         ivec2 size = textureSize(canvas_labels, 0);
         ivec2 b = clamp(ivec2(floor(m)), ivec2(0), size - 2);
@@ -83,7 +85,8 @@ void main() {
                 float t = hit(l - 1u, d, false);
                 if (t > 0.0 && t < best) { best = t; found = l; }
             }
-            if (found == 0u && use_adjacency == 1) {
+#ifdef ADJACENCY
+            if (found == 0u) {
                 for (int i = 0; i < 4; ++i) {
                     uint l = cand[i];
                     if (l == 0u) continue;
@@ -95,14 +98,20 @@ void main() {
                     }
                 }
             }
+#endif
             if (found != 0u) label = found;
         }
+#ifdef DEPTH
         if (label != 0u) {
             float t = hit(label - 1u, d, true);
             depth = t > 0.0 ? t : 0.0;
         }
+#endif
     }
+#endif  // IDENTITY
+#ifdef COUNTS
     atomicAdd(counts[label], 1u);
+#endif
     out_label = label;
     out_depth = depth;
 }

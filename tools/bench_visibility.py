@@ -146,7 +146,6 @@ def _current_rss_mb() -> float:
 
 
 def worker_gl(a) -> dict:
-    from gltex.canvas import NEAREST
     from gltex.gl import get_context
     from gltex.visibility import LabelDepthRenderer
 
@@ -160,50 +159,30 @@ def worker_gl(a) -> dict:
     m = len(faces)
     times, visible = [], []
     for i, cam in enumerate(cams):
+        # what the visibility stage does per photo: labels + depth on the GPU, per-face
+        # pixel counts read back; label and depth images read back too (as --save-buffers
+        # and the texture stage need them)
         t0 = time.perf_counter()
-        buf = renderer.render(cam, with_depth=True)
-        counts = np.bincount(buf.labels.ravel(), minlength=m + 1)
+        buf = renderer.render(cam, with_depth=True, with_labels=True, count=True)
         times.append(time.perf_counter() - t0)
-        visible.append(int(np.count_nonzero(counts[1:])))
+        visible.append(int(np.count_nonzero(buf.counts)))
         if i < a.save:
             np.save(Path(a.out) / f"gl_{i}.npy", buf.labels)
-        del buf, counts
-    # breakdown of one warm camera, calling the renderer's steps one by one
+        del buf
+    # breakdown of one warm camera
     cam = cams[0]
     br = {}
+    ctx = gl.ctx
     t0 = time.perf_counter()
-    labels_c, depth_c, canvas, near, far = renderer.render_canvas(cam)
-    br["draw+readback"] = time.perf_counter() - t0
-    fbo = renderer._fbo  # benchmark only: re-read to split readback from drawing
+    _, _, canvas, _, _ = renderer.render_canvas(cam, read=False)
+    ctx.finish()
+    br["canvas raster"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    fbo.read(attachment=0, components=1, dtype="u4")
-    fbo.read(attachment=1, components=1, dtype="f4")
-    br["readback"] = time.perf_counter() - t0
-    br["draw"] = br["draw+readback"] - br["readback"]
-    if not canvas.is_identity:
-        t0 = time.perf_counter()
-        labels = canvas.to_photo(labels_c, NEAREST)
-        br["remap labels (nearest)"] = time.perf_counter() - t0
-        if hasattr(renderer, "refine_edges"):
-            t0 = time.perf_counter()
-            renderer.refine_edges(cam, labels, labels_c, canvas)
-            br["refine edges"] = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        depth = renderer.exact_depth(cam, labels, canvas)
-        br["exact depth"] = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        nearest = canvas.to_photo(depth_c, NEAREST)
-        off = np.abs(depth - nearest) > 0.05 * nearest
-        depth[off] = nearest[off]
-        br["remap depth + fix-up"] = time.perf_counter() - t0
-    else:
-        labels = labels_c
+    renderer.render(cam, with_depth=False, with_labels=False, count=True)
+    br["raster + resolve + counts only"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    np.bincount(labels.ravel(), minlength=m + 1)
-    br["bincount"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    renderer.render(cam, with_depth=True)
-    br["whole render()"] = time.perf_counter() - t0
+    renderer.render(cam, with_depth=True, with_labels=True, count=True)
+    br["... + label/depth readback"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     from gltex.canvas import make_canvas
     make_canvas(cam.intrinsics)

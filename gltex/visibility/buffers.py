@@ -35,6 +35,9 @@ from gltex.errors import InputError
 from gltex.gl.context import GLContext
 
 
+DENSE_MESH_FACES = 250_000
+
+
 @dataclass(frozen=True, eq=False)
 class CameraBuffers:
     """Label and depth buffers of one photo (see the module docstring for the contract);
@@ -53,11 +56,14 @@ class LabelDepthRenderer:
 
     The mesh is uploaded once (origin-relative float32 vertices, uint32 faces); GL
     framebuffers are kept for the last canvas size so a sequence of photos of the same
-    size reuses them. Call ``release()`` (or use as a context manager) when done.
+    size reuses them. ``test_neighbours``: also test the edge neighbours of the candidate
+    triangles at edges (default: for meshes over DENSE_MESH_FACES triangles). Call
+    ``release()`` (or use as a context manager) when done.
     """
 
     def __init__(self, gl: GLContext, vertices: np.ndarray, faces: np.ndarray,
-                 origin: np.ndarray | None = None, *, canvas_scale: float = 1.0):
+                 origin: np.ndarray | None = None, *, canvas_scale: float = 1.0,
+                 test_neighbours: bool | None = None):
         vertices = np.asarray(vertices, dtype=np.float64)
         faces = np.asarray(faces)
         if faces.ndim != 2 or faces.shape[1] != 3 or faces.shape[0] == 0:
@@ -70,6 +76,11 @@ class LabelDepthRenderer:
         self.vertices = vertices
         self.faces = faces.astype(np.int64)
         self.n_faces = int(faces.shape[0])
+        # Testing the edge neighbours of the candidates matters for dense meshes, whose
+        # triangles are a few pixels across (the true triangle can miss all four canvas
+        # texels around a ray); it doubles the resolve cost, so by default only there.
+        self.test_neighbours = (self.n_faces > DENSE_MESH_FACES if test_neighbours is None
+                                else bool(test_neighbours))
         rel = (vertices - self.origin).astype(np.float32)
         ctx = gl.ctx
         self._prog = gl.program("label_depth.vert", "label_depth.frag")
@@ -85,9 +96,9 @@ class LabelDepthRenderer:
         self._photo_fbo = None
         self._photo_size = None
         self._photo_attachments = ()
-        self._resolve = gl.program("fullscreen.vert", "resolve_labels.frag")
-        self._resolve_vao = ctx.vertex_array(self._resolve, [])
+        self._resolve_vaos: dict[tuple, object] = {}
         self._counts = ctx.buffer(reserve=(self.n_faces + 1) * 4)
+        self._cam_vertices = ctx.buffer(reserve=rel.nbytes)
         self._adjacency = ctx.buffer(edge_neighbours(self.faces).astype(np.int32).tobytes())
         lo, hi = vertices.min(0), vertices.max(0)
         self._bbox_corners = np.array([[x, y, z] for x in (lo[0], hi[0])
@@ -130,6 +141,24 @@ class LabelDepthRenderer:
             self._photo_size = size
         return self._photo_fbo
 
+    def _resolve_program(self, *, identity: bool, depth: bool, counts: bool):
+        """The resolve shader variant (compiled once per context) and its vertex array."""
+        defines = {}
+        if identity:
+            defines["IDENTITY"] = 1
+        else:
+            if self.test_neighbours:
+                defines["ADJACENCY"] = 1
+            if depth:
+                defines["DEPTH"] = 1
+        if counts:
+            defines["COUNTS"] = 1
+        prog = self.gl.program("fullscreen.vert", "resolve_labels.frag", defines=defines)
+        key = tuple(sorted(defines))
+        if key not in self._resolve_vaos:
+            self._resolve_vaos[key] = self.gl.ctx.vertex_array(prog, [])
+        return prog, self._resolve_vaos[key]
+
     def _ray_map(self, canvas: Canvas):
         key = id(canvas)
         if key not in self._ray_maps:
@@ -148,8 +177,10 @@ class LabelDepthRenderer:
                 a.release()
         for tex in self._ray_maps.values():
             tex.release()
-        for obj in (self._vao, self._ibo, self._vbo, self._resolve_vao, self._counts,
-                    self._adjacency):
+        for vao in self._resolve_vaos.values():
+            vao.release()
+        for obj in (self._vao, self._ibo, self._vbo, self._counts, self._adjacency,
+                    self._cam_vertices):
             obj.release()
 
     def __enter__(self):
@@ -219,7 +250,8 @@ class LabelDepthRenderer:
         returns the per-triangle pixel counts."""
         _, _, canvas, near, far = self.render_canvas(camera, read=False)
         ctx = self.gl.ctx
-        prog = self._resolve
+        identity = canvas.is_identity
+        prog, vao = self._resolve_program(identity=identity, depth=with_depth, counts=count)
         W, H = camera.intrinsics.size
         fbo = self._photo_framebuffer((W, H))
         fbo.use()
@@ -229,22 +261,21 @@ class LabelDepthRenderer:
         canvas_labels.use(0)
         canvas_depth.use(1)
         prog["canvas_labels"].value = 0
-        prog["canvas_depth"].value = 1
-        identity = canvas.is_identity
+        if identity:
+            prog["canvas_depth"].value = 1
         if not identity:
             self._ray_map(canvas).use(2)
             prog["ray_map"].value = 2
-        ci = canvas.intrinsics
-        prog["identity"].value = int(identity)
-        prog["use_adjacency"].value = 1
-        prog["canvas_k"].value = (ci.fx, ci.fy, ci.cx, ci.cy)
-        prog["view"].write(gl_matrix_bytes(camera.pose.relative_to(self.origin).matrix))
-        self._vbo.bind_to_storage_buffer(0)
+            ci = canvas.intrinsics
+            prog["canvas_k"].value = (ci.fx, ci.fy, ci.cx, ci.cy)
+        # vertices in this camera's frame (float32, from float64), for the ray tests
+        self._cam_vertices.write(camera.pose.transform(self.vertices).astype(np.float32))
+        self._cam_vertices.bind_to_storage_buffer(0)
         self._ibo.bind_to_storage_buffer(1)
         self._counts.clear()
         self._counts.bind_to_storage_buffer(2)
         self._adjacency.bind_to_storage_buffer(3)
-        self._resolve_vao.render(moderngl.TRIANGLES, vertices=3)
+        vao.render(moderngl.TRIANGLES, vertices=3)
         counts = labels = depth = None
         if count:
             ctx.memory_barrier()
