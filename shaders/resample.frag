@@ -111,6 +111,10 @@ void main() {
         cost -= 0.02 * wt[i] / wmax;
         if (cost < best_cost) { best_cost = cost; best = i; }
     }
+    // the triangle's anchor photo (the MRF choice of one consistent photo per triangle),
+    // when it sees the texel, is the reference the other samples must agree with
+    for (int i = 0; i < n; ++i)
+        if (uint(lay[i]) == v_primary) best = i;
     vec3 acc = vec3(0.0);
     float wsum = 0.0;
     int inliers = 0;

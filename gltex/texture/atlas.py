@@ -111,16 +111,24 @@ def data_costs(vis: Visibility, centroid_obs: ColourObservations | None, gains: 
     return sp.csr_matrix((cost + 1e-3, (face, img)), shape=(vis.n_faces, vis.n_images))
 
 
-def colour_deviation(centroid_obs: ColourObservations, gains: np.ndarray, n_faces: int
+def colour_deviation(obs: ColourObservations, gains: np.ndarray, n_faces: int
                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(photo, face, deviation) per observation: the largest channel difference (8-bit
-    units) between a photo's gain-corrected colour of a triangle's centroid and the median
-    over the photos that see that centroid."""
-    ph = np.concatenate(centroid_obs.photo)
-    fc = np.concatenate(centroid_obs.point)  # point index == face index
-    rgb = np.concatenate(centroid_obs.rgb) * gains[ph]
-    med = _median_per_group(fc, rgb, n_faces)
-    return ph, fc, np.abs(rgb - med[fc]).max(axis=1)
+    """(photo, face, deviation) per (photo, triangle) pair observed: the largest channel
+    difference (8-bit units) between the photo's gain-corrected colour of one of the
+    triangle's sample points and the median over the photos that see that point, the
+    largest over the triangle's points."""
+    ph = np.concatenate(obs.photo)
+    pt = np.concatenate(obs.point)
+    rgb = np.concatenate(obs.rgb) * gains[ph]
+    med = _median_per_group(pt, rgb, len(obs.points))
+    dev = np.abs(rgb - med[pt]).max(axis=1)
+    views = np.bincount(pt, minlength=len(obs.points))
+    dev = np.where(views[pt] >= 2, dev, 0.0)  # one view: nothing to compare with
+    key = obs.point_face[pt] * len(gains) + ph
+    uniq, inv = np.unique(key, return_inverse=True)
+    worst = np.zeros(len(uniq))
+    np.maximum.at(worst, inv, dev)
+    return uniq % len(gains), uniq // len(gains), worst
 
 
 def suspect_photos(centroid_obs: ColourObservations, gains: np.ndarray, n_faces: int,
@@ -131,7 +139,10 @@ def suspect_photos(centroid_obs: ColourObservations, gains: np.ndarray, n_faces:
     if not centroid_obs.photo:
         return sp.csr_matrix((n_faces, n_photos), dtype=bool)
     ph, fc, dev = colour_deviation(centroid_obs, gains, n_faces)
-    views = np.bincount(fc, minlength=n_faces)
+    pts = np.concatenate(centroid_obs.point)
+    views = np.zeros(n_faces, np.int64)
+    np.maximum.at(views, centroid_obs.point_face[pts],
+                  np.bincount(pts, minlength=len(centroid_obs.points))[pts])
     bad = (dev > tau) & (views[fc] >= min_views)
     return sp.csr_matrix((np.ones(int(bad.sum()), bool), (fc[bad], ph[bad])),
                          shape=(n_faces, n_photos))
@@ -221,6 +232,19 @@ def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
     return labels, history
 
 
+def choose_photos(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
+                  faces: np.ndarray, *, mesh: Mesh, gains: np.ndarray,
+                  centroid_obs: ColourObservations | None = None, smoothness: float = 1.0):
+    """The MRF choice of one photo per triangle: (labels (m,), energies, face edges)."""
+    if smoothness < 0:
+        raise InputError(f"smoothness must be >= 0, got {smoothness}")
+    costs = data_costs(vis, centroid_obs, gains, cameras=cameras, vertices=vertices,
+                       faces=faces)
+    edges = face_adjacency(mesh)
+    labels, history = alpha_expansion(costs, edges, smoothness)
+    return labels, history, edges
+
+
 def layout_atlas(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
                  faces: np.ndarray, *, mesh: Mesh, gains: np.ndarray,
                  centroid_obs: ColourObservations | None = None, page_size: int = 4096,
@@ -228,12 +252,9 @@ def layout_atlas(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
                  texels_per_pixel: float = 1.0):
     """Choose a photo per triangle, build charts, pack them; returns (PageLayout, charts,
     face uvs (m, 3, 2) glTF convention, NaN where untextured)."""
-    if smoothness < 0:
-        raise InputError(f"smoothness must be >= 0, got {smoothness}")
-    costs = data_costs(vis, centroid_obs, gains, cameras=cameras, vertices=vertices,
-                       faces=faces)
-    edges = face_adjacency(mesh)
-    labels, history = alpha_expansion(costs, edges, smoothness)
+    labels, history, edges = choose_photos(vis, cameras, vertices, faces, mesh=mesh,
+                                           gains=gains, centroid_obs=centroid_obs,
+                                           smoothness=smoothness)
     layout, charts, uvs = layout_charts(labels, edges, cameras, vertices, faces,
                                         page_size=page_size, max_texels=max_texels,
                                         texels_per_pixel=texels_per_pixel,

@@ -99,14 +99,17 @@ def triangle_candidates(vis: Visibility, faces_of: np.ndarray, fallback: tuple[i
 def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camera],
                    vertices: np.ndarray, faces: np.ndarray, *, gsd: float | None = None,
                    page_size: int = 4096, max_texels: float = 64e6,
-                   max_candidates: int = MAX_SAMPLES, suspect: sp.csr_matrix | None = None
+                   max_candidates: int = MAX_SAMPLES, suspect: sp.csr_matrix | None = None,
+                   anchor: np.ndarray | None = None
                    ) -> tuple[PageLayout, list[FacadeTexture], np.ndarray]:
     """Place every façade seen by some photo into texture pages.
 
     Returns the PageLayout for ``resample_pages``, per-façade placements and the face
     UVs (m, 3, 2) in glTF convention (NaN for faces left untextured). ``gsd`` overrides
     the photo-derived GSD; textures are coarsened (never refined) to fit ``page_size``
-    per façade and ``max_texels`` in total.
+    per façade and ``max_texels`` in total. ``anchor`` (m,) photo per triangle (-1 none):
+    the photo each texel's blend is checked against (shaders/resample.frag); it joins the
+    triangle's candidates.
     """
     n_facades = len(seg.facades)
     photo_gsd = facade_photo_gsd(vis, cameras, vertices, faces, seg.facade_of_face, n_facades)
@@ -153,7 +156,14 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
         face_l.append(fi)
         page_l.append(np.full(len(fi), p.page, np.int32))
         texel_l.append(texel)
-        cand_l.extend(triangle_candidates(vis, fi, cand, suspect, max_candidates))
-    layout = PageLayout(page_sizes, np.concatenate(face_l).astype(np.int64),
-                        np.concatenate(page_l), np.concatenate(texel_l), cand_l)
+        tri_cand = triangle_candidates(vis, fi, cand, suspect, max_candidates)
+        if anchor is not None:
+            for k, f_idx in enumerate(fi):
+                a = int(anchor[f_idx])
+                if a >= 0 and a not in tri_cand[k]:
+                    tri_cand[k] = tuple(sorted(tri_cand[k][:max_candidates - 1] + (a,)))
+        cand_l.extend(tri_cand)
+    face_all = np.concatenate(face_l).astype(np.int64)
+    layout = PageLayout(page_sizes, face_all, np.concatenate(page_l), np.concatenate(texel_l),
+                        cand_l, None if anchor is None else np.asarray(anchor)[face_all])
     return layout, textures, uvs

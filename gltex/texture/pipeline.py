@@ -130,12 +130,18 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
     t0 = time.perf_counter()
     extra = {}
     if options.mode == "facade":
-        from gltex.texture.atlas import suspect_photos
+        from gltex.texture.atlas import choose_photos, suspect_photos
 
         suspect = suspect_photos(centroid_obs, gains, len(faces), len(cameras))
+        anchor = None
+        if options.robust:
+            anchor, _, _ = choose_photos(vis, cameras, vertices, faces, mesh=mesh, gains=gains,
+                                         centroid_obs=centroid_obs,
+                                         smoothness=options.smoothness)
         layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
                                              gsd=options.gsd, page_size=options.page_size,
-                                             max_texels=options.max_texels, suspect=suspect)
+                                             max_texels=options.max_texels, suspect=suspect,
+                                             anchor=anchor)
         extra["suspect_pairs"] = int(suspect.nnz)
         resample_opts = ResampleOptions(max_angle_deg=min(options.max_angle_deg + 0.5, 89.9),
                                         robust=options.robust)
