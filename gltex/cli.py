@@ -217,6 +217,9 @@ def build_parser() -> argparse.ArgumentParser:
         prog="gltex",
         description="Headless GPU texturing of 3D models from calibrated photographs.")
     parser.add_argument("--version", action="version", version=f"gltex {__version__}")
+    parser.add_argument("--egl-device", type=int, default=None, metavar="N",
+                        help="EGL device index of the GPU to use (default: $GLTEX_EGL_DEVICE "
+                             "or 0)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     _add_demo(sub)
@@ -233,6 +236,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if args.egl_device is not None:
+        import os
+
+        from gltex.gl.context import ENV_DEVICE
+
+        os.environ[ENV_DEVICE] = str(args.egl_device)
     try:
         return args.run(args)
     except InputError as err:

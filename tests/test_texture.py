@@ -126,3 +126,29 @@ def test_missing_and_wrong_size_photos_name_the_file(sample, tmp_path):
     (images / victim).write_bytes(b"not a jpeg")
     with pytest.raises(InputError, match="not a readable image"):
         load_scene(root / "mesh.ply", root / "sparse", images)
+
+
+def test_cli_texture_and_visibility_write_their_outputs(sample, tmp_path):
+    from gltex.cli import main
+
+    smp, scene, _ = sample
+    root = smp.root
+    out = tmp_path / "out"
+    rc = main(["texture", "--mesh", str(root / "mesh.ply"), "--colmap", str(root / "sparse"),
+               "--images", str(root / "images"), "--out", str(out), "--formats", "glb,obj",
+               "--mode", "atlas"])
+    assert rc == 0
+    for name in ("model.glb", "model.obj", "model.mtl", "model.json", "model_thumbnail.png"):
+        assert (out / name).is_file(), name
+    report = json.loads((out / "model.json").read_text())
+    assert report["options"]["mode"] == "atlas" and report["n_photos"] == len(scene.cameras)
+    assert not list(out.glob(".*"))  # no temporary files left
+    npz = tmp_path / "vis.npz"
+    assert main(["visibility", "--mesh", str(root / "mesh.ply"), "--colmap",
+                 str(root / "sparse"), "--out", str(npz)]) == 0
+    data = np.load(npz)
+    assert data["pixel_counts"].shape == (len(scene.cameras), scene.mesh.n_faces)
+    assert list(data["image_names"]) == scene.image_names
+    assert main(["texture", "--mesh", str(root / "missing.ply"), "--colmap",
+                 str(root / "sparse"), "--images", str(root / "images"), "--out",
+                 str(out)]) == 2
