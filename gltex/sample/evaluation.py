@@ -62,9 +62,11 @@ def _surface_masks(smp, train: SampleVisibility, cam, labels, depth):
     for tcam, lab, tr in zip(smp.cameras, train.mesh_labels, train.tree):
         px, z = tcam.project(pts)
         h, w = lab.shape
-        ix = np.rint(px[:, 0]).astype(np.int64, copy=False)
-        iy = np.rint(px[:, 1]).astype(np.int64, copy=False)
-        ok = (z > 0) & (ix >= 0) & (iy >= 0) & (ix < w) & (iy < h)
+        front = (z > 0) & np.isfinite(px).all(axis=1)
+        px = np.where(front[:, None], px, -10.0)
+        ix = np.rint(px[:, 0]).astype(np.int64)
+        iy = np.rint(px[:, 1]).astype(np.int64)
+        ok = front & (ix >= 0) & (iy >= 0) & (ix < w) & (iy < h)
         vis = np.zeros(len(pts), bool)
         vis[ok] = lab[iy[ok], ix[ok]] == face[ok]
         seen |= vis

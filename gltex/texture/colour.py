@@ -56,9 +56,11 @@ class ColourObservations:
             return
         px, z = camera.project(self.points)
         h, w = labels.shape
+        front = (z > 0) & np.isfinite(px).all(axis=1)
+        px = np.where(front[:, None], px, -10.0)  # behind the camera: off the image
         ix = np.rint(px[:, 0]).astype(np.int64)
         iy = np.rint(px[:, 1]).astype(np.int64)
-        ok = (z > 0) & (ix >= 1) & (iy >= 1) & (ix < w - 1) & (iy < h - 1)
+        ok = front & (ix >= 1) & (iy >= 1) & (ix < w - 1) & (iy < h - 1)
         idx = np.nonzero(ok)[0]
         idx = idx[labels[iy[idx], ix[idx]] == self.point_face[idx] + 1]
         if idx.size == 0:
