@@ -112,9 +112,22 @@ void main() {
         if (cost < best_cost) { best_cost = cost; best = i; }
     }
     // the triangle's anchor photo (the MRF choice of one consistent photo per triangle),
-    // when it sees the texel, is the reference the other samples must agree with
+    // when it sees the texel, is the reference the other samples must agree with, unless
+    // fewer samples agree with it than with the medoid (the anchor itself shows an
+    // occluder at this texel)
+    int anchor = -1;
     for (int i = 0; i < n; ++i)
-        if (uint(lay[i]) == v_primary) best = i;
+        if (uint(lay[i]) == v_primary) anchor = i;
+    if (anchor >= 0 && anchor != best) {
+        int support_anchor = 0, support_medoid = 0;
+        for (int i = 0; i < n; ++i) {
+            vec3 da = abs(col[i] - col[anchor]);
+            vec3 dm = abs(col[i] - col[best]);
+            if (max(da.r, max(da.g, da.b)) <= inlier_tol) ++support_anchor;
+            if (max(dm.r, max(dm.g, dm.b)) <= inlier_tol) ++support_medoid;
+        }
+        if (support_anchor >= support_medoid) best = anchor;
+    }
     vec3 acc = vec3(0.0);
     float wsum = 0.0;
     int inliers = 0;
