@@ -57,7 +57,7 @@ class ColourObservations:
         px, z = camera.project(self.points)
         h, w = labels.shape
         front = (z > 0) & np.isfinite(px).all(axis=1)
-        px = np.where(front[:, None], px, -10.0)  # behind the camera: off the image
+        px = np.where(front[:, None], np.clip(px, -1e9, 1e9), -10.0)  # behind the camera: off the image
         ix = np.rint(px[:, 0]).astype(np.int64)
         iy = np.rint(px[:, 1]).astype(np.int64)
         ok = front & (ix >= 1) & (iy >= 1) & (ix < w - 1) & (iy < h - 1)
