@@ -213,7 +213,7 @@ def _rss_bytes() -> int:
 
 
 class StageMemory:
-    """Samples this process's RSS every 50 ms; keeps the peak per current stage."""
+    """Samples this process's RSS every 100 ms; keeps the peak per current stage."""
 
     def __init__(self):
         self.stage = "startup"
@@ -237,7 +237,7 @@ class StageMemory:
             self.peaks[self.stage] = rss
 
     def _run(self):
-        while not self._stop.wait(0.05):
+        while not self._stop.wait(0.1):
             self.sample()
 
     def stop(self) -> dict[str, int]:
@@ -251,9 +251,7 @@ def child_main(args) -> int:
     mem = StageMemory()
     t_start = time.perf_counter()
     from gltex.gl import get_context
-    from gltex.scene import load_scene
-    from gltex.texture.output import ALL_FORMATS, write_outputs
-    from gltex.texture.pipeline import TextureOptions, texture_scene
+    import gltex.texture.pipeline  # noqa: F401  (imports counted in t_import)
 
     gl = get_context()
     t_import = time.perf_counter() - t_start
@@ -275,6 +273,27 @@ def child_main(args) -> int:
                   f"rss {_rss_bytes() / GB:.2f} GB", flush=True)
         if done >= total and stage in after:
             mem.set(after[stage])
+
+    def on_term(signum, frame):
+        raise TimeoutError("stopped by the benchmark's timeout")
+
+    signal.signal(signal.SIGTERM, on_term)
+    try:
+        return _child_run(args, mem, t_start, t_import, gl, progress)
+    except BaseException as err:  # keep what was measured up to the failure
+        peaks = mem.stop()
+        Path(args.result).write_text(json.dumps({
+            "error": f"{type(err).__name__}: {err}", "failed_in": mem.stage,
+            "stage_peak_rss": peaks, "stage_started_s": mem.started}, indent=1))
+        if isinstance(err, TimeoutError):
+            return 3
+        raise
+
+
+def _child_run(args, mem, t_start, t_import, gl, progress) -> int:
+    from gltex.scene import load_scene
+    from gltex.texture.output import ALL_FORMATS, write_outputs
+    from gltex.texture.pipeline import TextureOptions, texture_scene
 
     mem.set("load")
     t0 = time.perf_counter()
@@ -309,12 +328,30 @@ def child_main(args) -> int:
     return 0
 
 
+def snapshot_code(root: Path) -> Path:
+    """Copy gltex/, shaders/ and this tool to ``root/snapshot`` so that edits made to the
+    checkout while a long run goes on (Python is imported at start, shaders are read when
+    first compiled) cannot mix two versions. Returns the copied tool's path."""
+    import shutil
+
+    snap = root / "snapshot"
+    shutil.rmtree(snap, ignore_errors=True)
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    for name in ("gltex", "shaders"):
+        shutil.copytree(REPO / name, snap / name, ignore=ignore)
+    (snap / "tools").mkdir()
+    tool = snap / "tools" / Path(__file__).name
+    shutil.copy2(Path(__file__).resolve(), tool)
+    return tool
+
+
 def run_child(label: str, root: Path, mesh: str, colmap: str, images: str, mode: str,
-              formats: str, timeout: float) -> dict:
+              formats: str, timeout: float, tool: Path | None = None) -> dict:
     out = root / "out" / label
     result = root / "out" / f"{label}.json"
     result.unlink(missing_ok=True)
-    cmd = [sys.executable, str(Path(__file__).resolve()), "--child", "--mesh", mesh,
+    tool = tool or Path(__file__).resolve()
+    cmd = [sys.executable, str(tool), "--child", "--mesh", mesh,
            "--colmap", colmap, "--images", images, "--mode", mode, "--formats", formats,
            "--out", str(out), "--result", str(result)]
     print(f"\n== {label}: {mode} mode, formats {formats}", flush=True)
@@ -326,16 +363,24 @@ def run_child(label: str, root: Path, mesh: str, colmap: str, images: str, mode:
         if pid:
             break
         if time.perf_counter() - t0 > timeout:
-            os.killpg(proc.pid, signal.SIGKILL)
-            pid, status, usage = os.wait4(proc.pid, 0)
-            print(f"  killed after {timeout:.0f} s", flush=True)
+            # SIGTERM first: the child writes what it measured so far, then exits
+            os.killpg(proc.pid, signal.SIGTERM)
+            for _ in range(150):
+                pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+                if pid:
+                    break
+                time.sleep(0.2)
+            else:
+                os.killpg(proc.pid, signal.SIGKILL)
+                pid, status, usage = os.wait4(proc.pid, 0)
+            print(f"  stopped after {timeout:.0f} s (timeout)", flush=True)
             break
         time.sleep(0.2)
     proc.returncode = os.waitstatus_to_exitcode(status)  # already reaped
     wall = time.perf_counter() - t0
     row = {"label": label, "wall_s": wall, "peak_rss": usage.ru_maxrss * 1024,
            "rc": proc.returncode, "cpu_s": usage.ru_utime + usage.ru_stime}
-    if proc.returncode == 0 and result.is_file():
+    if result.is_file():
         row.update(json.loads(result.read_text()))
     row["loadavg"] = os.getloadavg()[1]  # 5-minute: other work on the machine skews wall time
     print(f"  exit {row['rc']}, wall {wall:.1f} s, peak RSS {row['peak_rss'] / GB:.2f} GB, "
@@ -360,7 +405,13 @@ def print_table(rows: list[dict]) -> None:
     for r in rows:
         if "timings_s" not in r:
             print(f"{r['label']:14} FAILED (exit {r['rc']}) after {r['wall_s']:.0f} s, "
-                  f"peak RSS {r['peak_rss'] / GB:.2f} GB")
+                  f"peak RSS {r['peak_rss'] / GB:.2f} GB, in stage {r.get('failed_in')}: "
+                  f"{r.get('error', '?')[:200]}")
+            if "stage_peak_rss" in r:
+                print("    peak RSS by stage: " + ", ".join(
+                    f"{k} {v / GB:.2f}" for k, v in r["stage_peak_rss"].items()))
+                print("    stage started at (s after process start): " + ", ".join(
+                    f"{k} {v:.0f}" for k, v in r["stage_started_s"].items()))
             continue
         t = r["timings_s"]
         w, h = r["size"]
@@ -397,6 +448,9 @@ def main() -> int:
     ap.add_argument("--no-sample", action="store_true", help="skip the sample section")
     ap.add_argument("--timeout", type=float, default=3600, help="per run, seconds")
     ap.add_argument("--json", type=Path, default=None, help="also write the rows here")
+    ap.add_argument("--snapshot", action="store_true",
+                    help="run the measured processes on a copy of gltex/ and shaders/ taken "
+                         "at start (for checkouts that are being edited)")
     # internal: the measured subprocess
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     for name in ("--mesh", "--colmap", "--images", "--out", "--result"):
@@ -414,6 +468,9 @@ def main() -> int:
     gl = get_context()
     print(f"renderer: {gl.describe()}; {os.cpu_count()} CPUs; "
           f"{os.sysconf('SC_PHYS_PAGES') * os.sysconf('SC_PAGE_SIZE') / GB:.0f} GB RAM")
+    tool = snapshot_code(root) if args.snapshot else None
+    if tool:
+        print(f"measuring a snapshot of the code: {tool.parent.parent}")
     rows = []
     if not args.no_scale:
         sc = prepare_scale_scene(root, args.photos, args.width, args.height, args.faces)
@@ -422,7 +479,7 @@ def main() -> int:
         tag = f"{args.photos}x{args.width * args.height / 1e6:.1f}MP"
         for mode in ["facade"] + (["atlas"] if args.atlas else []):
             row = run_child(f"scale-{mode}", root, sc["mesh"], sc["colmap"], sc["images"],
-                            mode, "glb", args.timeout)
+                            mode, "glb", args.timeout, tool)
             if "timings_s" in row:
                 ok = row["peak_rss"] < MEM_LIMIT_GB * GB
                 row["check"] = (f"{'PASS' if ok else 'FAIL'} peak < {MEM_LIMIT_GB:.0f} GB"
@@ -431,7 +488,7 @@ def main() -> int:
     if not args.no_sample:
         folder = prepare_sample(root)
         row = run_child("sample24", root, str(folder / "mesh.ply"), str(folder / "sparse"),
-                        str(folder / "images"), "facade", "all", args.timeout)
+                        str(folder / "images"), "facade", "all", args.timeout, tool)
         if "timings_s" in row:
             ok = row["wall_s"] < SAMPLE_LIMIT_S
             row["check"] = f"{'PASS' if ok else 'FAIL'} wall < {SAMPLE_LIMIT_S:.0f} s"

@@ -336,8 +336,9 @@ def layout_charts(labels: np.ndarray, edges: np.ndarray, cameras: list[Camera],
     if not charts:
         return PageLayout([], np.zeros(0, np.int64), np.zeros(0, np.int32),
                           np.zeros((0, 3, 2)), []), [], uvs
+    primary = np.concatenate(primary_l)
     layout = PageLayout(page_sizes, np.concatenate(face_l), np.concatenate(page_l),
-                        np.concatenate(texel_l), cand_l, np.concatenate(primary_l))
+                        np.concatenate(texel_l), cand_l, primary, group=primary)
     return layout, charts, uvs
 
 

@@ -73,11 +73,12 @@ def facade_photo_gsd(vis: Visibility, cameras: list[Camera], vertices: np.ndarra
 
 def triangle_candidates(vis: Visibility, faces_of: np.ndarray, fallback: tuple[int, ...],
                         suspect: sp.csr_matrix | None = None,
-                        max_candidates: int = MAX_SAMPLES) -> list[tuple[int, ...]]:
-    """Candidate photos of each triangle: the ``max_candidates`` photos that see it with
-    the most pixels, leaving out photos flagged in ``suspect`` (faces x photos: their
-    colour of the triangle disagrees with the other photos) unless no other photo sees
-    it. Triangles no photo sees get the façade's ``fallback`` set."""
+                        max_candidates: int = MAX_SAMPLES,
+                        allowed: set[int] | None = None) -> list[tuple[int, ...]]:
+    """Candidate photos of each triangle: the ``max_candidates`` photos of ``allowed``
+    (the façade's photo set) that see it with the most pixels, leaving out photos flagged
+    in ``suspect`` (faces x photos: their colour of the triangle disagrees with the other
+    photos) unless no other photo sees it. Triangles no photo sees get ``fallback``."""
     counts = vis.pixel_counts.T.tocsr()[faces_of]
     sus = suspect[faces_of] if suspect is not None else None
     out = []
@@ -87,6 +88,12 @@ def triangle_candidates(vis: Visibility, faces_of: np.ndarray, fallback: tuple[i
             out.append(fallback)
             continue
         photos, score = row.indices, row.data
+        if allowed is not None:
+            keep = np.isin(photos, list(allowed))
+            if not keep.any():
+                out.append(fallback)
+                continue
+            photos, score = photos[keep], score[keep]
         if sus is not None:
             good = ~np.isin(photos, sus.getrow(k).indices)
             if good.any():
@@ -100,7 +107,7 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
                    vertices: np.ndarray, faces: np.ndarray, *, gsd: float | None = None,
                    page_size: int = 4096, max_texels: float = 64e6,
                    max_candidates: int = MAX_SAMPLES, suspect: sp.csr_matrix | None = None,
-                   anchor: np.ndarray | None = None
+                   anchor: np.ndarray | None = None, max_photos_per_facade: int = 16
                    ) -> tuple[PageLayout, list[FacadeTexture], np.ndarray]:
     """Place every façade seen by some photo into texture pages.
 
@@ -109,7 +116,9 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
     the photo-derived GSD; textures are coarsened (never refined) to fit ``page_size``
     per façade and ``max_texels`` in total. ``anchor`` (m,) photo per triangle (-1 none):
     the photo each texel's blend is checked against (shaders/resample.frag); it joins the
-    triangle's candidates.
+    triangle's candidates. A façade draws on at most ``max_photos_per_facade`` photos
+    (its best by coverage, then its triangles' most frequent anchors), so that all of them
+    fit the GPU photo layers at once and a façade costs one upload per photo at most.
     """
     n_facades = len(seg.facades)
     photo_gsd = facade_photo_gsd(vis, cameras, vertices, faces, seg.facade_of_face, n_facades)
@@ -141,7 +150,7 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
     dims = np.array([np.ceil(f.size / g).astype(int) + 2 * PAD for f, _, g, _ in placements_in])
     dims = np.maximum(dims, 1 + 2 * PAD)
     placed, page_sizes = pack_shelves(dims, page_size)
-    textures, face_l, page_l, texel_l, cand_l = [], [], [], [], []
+    textures, face_l, page_l, texel_l, cand_l, group_l = [], [], [], [], [], []
     uvs = np.full((len(faces), 3, 2), np.nan)
     for (f, cand, g, best), p in zip(placements_in, placed):
         fi = f.face_indices
@@ -156,14 +165,25 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
         face_l.append(fi)
         page_l.append(np.full(len(fi), p.page, np.int32))
         texel_l.append(texel)
-        tri_cand = triangle_candidates(vis, fi, cand, suspect, max_candidates)
+        allowed = list(cand)
+        if anchor is not None:
+            a = anchor[fi]
+            a, n = np.unique(a[a >= 0], return_counts=True)
+            allowed += [int(x) for x in a[np.argsort(-n, kind="stable")] if x not in cand]
+        allowed = set(allowed[:max(max_photos_per_facade, len(cand))])
+        tri_cand = triangle_candidates(vis, fi, cand, suspect, max_candidates, allowed)
         if anchor is not None:
             for k, f_idx in enumerate(fi):
                 a = int(anchor[f_idx])
-                if a >= 0 and a not in tri_cand[k]:
+                if a in allowed and a not in tri_cand[k]:
                     tri_cand[k] = tuple(sorted(tri_cand[k][:max_candidates - 1] + (a,)))
         cand_l.extend(tri_cand)
+        group_l.append(np.full(len(fi), f.facade_id, np.int64))
     face_all = np.concatenate(face_l).astype(np.int64)
+    primary = None
+    if anchor is not None:  # anchors outside their triangle's candidates are dropped
+        primary = np.array([a if a in c else -1 for a, c in
+                            zip(np.asarray(anchor)[face_all].tolist(), cand_l)], np.int64)
     layout = PageLayout(page_sizes, face_all, np.concatenate(page_l), np.concatenate(texel_l),
-                        cand_l, None if anchor is None else np.asarray(anchor)[face_all])
+                        cand_l, primary, np.concatenate(group_l))
     return layout, textures, uvs

@@ -95,7 +95,9 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
     facade_of_face = np.where(seg.facade_of_face >= 0, seg.facade_of_face, n_facades)
     timings["facades_s"] = time.perf_counter() - t0
 
-    cache = PhotoCache(options.photo_budget_bytes)
+    # decoded photos are cached in a quarter of the budget (they save a JPEG decode per
+    # upload); the GPU photo layers get the budget (host memory on a software renderer)
+    cache = PhotoCache(options.photo_budget_bytes // 4)
 
     def photo(i: int) -> np.ndarray:
         cam = cameras[i]
@@ -129,6 +131,9 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
 
     t0 = time.perf_counter()
     extra = {}
+    w = max(c.intrinsics.width for c in cameras)
+    h = max(c.intrinsics.height for c in cameras)
+    capacity = layers_for_budget(w, h, options.photo_budget_bytes, len(cameras))
     if options.mode == "facade":
         from gltex.texture.atlas import choose_photos, suspect_photos
 
@@ -141,7 +146,7 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
         layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
                                              gsd=options.gsd, page_size=options.page_size,
                                              max_texels=options.max_texels, suspect=suspect,
-                                             anchor=anchor)
+                                             anchor=anchor, max_photos_per_facade=capacity)
         extra["suspect_pairs"] = int(suspect.nnz)
         resample_opts = ResampleOptions(max_angle_deg=min(options.max_angle_deg + 0.5, 89.9),
                                         robust=options.robust)
@@ -177,9 +182,6 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
         def depth(i: int) -> np.ndarray:
             return depth_renderer.render(cameras[i]).depth
 
-        w = max(c.intrinsics.width for c in cameras)
-        h = max(c.intrinsics.height for c in cameras)
-        capacity = layers_for_budget(w, h, options.photo_budget_bytes, len(cameras))
         layers = PhotoLayers(gl, cameras, capacity, photo, depth)
         try:
             pages = resample_pages(gl, layout, vertices, faces, normals, cameras, layers,

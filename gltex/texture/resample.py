@@ -63,6 +63,7 @@ class PageLayout:
     texel: np.ndarray
     candidates: list[tuple[int, ...]]
     primary: np.ndarray | None = None
+    group: np.ndarray | None = None  # (k,) triangles of one group (façade) share photos
 
 
 @dataclass
@@ -144,7 +145,7 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
         fbo.clear(0.0, 0.0, 0.0, 0.0)
         prog["page_size"].value = (float(pw), float(ph))
         on_page = np.nonzero(layout.page == page_index)[0]
-        for batch, layer_of in _batches(on_page, layout.candidates, layers):
+        for batch, layer_of in _batches(on_page, layout.candidates, layers, layout.group):
             # making photos resident may render depth buffers: take the page back
             fbo.use()
             fbo.viewport = (0, 0, pw, ph)
@@ -166,7 +167,8 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
             primary = np.full(len(batch), 255, np.uint32)
             if layout.primary is not None:
                 own = layout.primary[batch]
-                primary = np.array([layer_of.get(int(p), 255) for p in own], np.uint32)
+                primary = np.array([layer_of.get(int(p), 255) if p >= 0 else 255 for p in own],
+                                   np.uint32)
             data["primary"] = primary[:, None]
             vbo = ctx.buffer(data.tobytes())
             vao = ctx.vertex_array(prog, [(vbo, "2f 3f 3f 2u u", "in_texel", "in_pos",
@@ -194,15 +196,19 @@ def _pack_layers(layers: list[int]) -> tuple[int, int]:
     return (b[0] | b[1] << 8 | b[2] << 16 | b[3] << 24, b[4] | b[5] << 8 | b[6] << 16 | b[7] << 24)
 
 
-def _batches(tris: np.ndarray, candidates: list[tuple[int, ...]], layers: PhotoLayers):
+def _batches(tris: np.ndarray, candidates: list[tuple[int, ...]], layers: PhotoLayers,
+             group: np.ndarray | None = None):
     """Yield (triangle indices, photo -> layer) batches whose photos are all resident.
 
-    Triangles are visited grouped by candidate set so that consecutive batches share
-    photos and uploads stay few.
+    Triangles are visited by group (façade: its photos fit the layers together), then by
+    candidate set, so that consecutive batches share photos and uploads stay few.
     """
     if tris.size == 0:
         return
-    order = sorted(tris.tolist(), key=lambda i: candidates[i])
+    if group is None:
+        order = sorted(tris.tolist(), key=lambda i: candidates[i])
+    else:
+        order = sorted(tris.tolist(), key=lambda i: (int(group[i]), candidates[i]))
     batch: list[int] = []
     needed: set[int] = set()
     for i in order:
