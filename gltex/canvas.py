@@ -13,6 +13,8 @@ Without distortion the canvas is the photo itself and the map is the identity.
 
 from __future__ import annotations
 
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import cv2
@@ -149,3 +151,28 @@ def undistortion_grid(photo: Intrinsics, step: int = 16, newton_steps: int = 0
             xy[..., 1] -= (-J[..., 1, 0] * residual[..., 0] + J[..., 0, 0] * residual[..., 1]) / det
         xy_x[r0:r1], xy_y[r0:r1] = xy[..., 0], xy[..., 1]
     return xy_x, xy_y
+
+
+_CANVAS_CACHE: "OrderedDict[tuple, Canvas]" = OrderedDict()
+_CANVAS_LOCK = threading.Lock()
+CANVAS_CACHE_SIZE = 6
+
+
+def canvas_for(intr: Intrinsics, scale: float = 1.0) -> Canvas:
+    """``make_canvas(intr, scale=scale)``, cached for the last few intrinsics (LRU).
+
+    Building the distortion map costs seconds at 2 MP, so cameras sharing a lens share it.
+    Thread-safe.
+    """
+    key = (intr.width, intr.height, intr.fx, intr.fy, intr.cx, intr.cy,
+           tuple(intr.dist.tolist()), float(scale))
+    with _CANVAS_LOCK:
+        canvas = _CANVAS_CACHE.get(key)
+        if canvas is None:
+            canvas = make_canvas(intr, scale=scale)
+            _CANVAS_CACHE[key] = canvas
+            while len(_CANVAS_CACHE) > CANVAS_CACHE_SIZE:
+                _CANVAS_CACHE.popitem(last=False)
+        else:
+            _CANVAS_CACHE.move_to_end(key)
+        return canvas

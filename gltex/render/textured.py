@@ -48,45 +48,17 @@ supersampling factor in a small module-level LRU cache (``canvas_for``).
 
 from __future__ import annotations
 
-import threading
-from collections import OrderedDict
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
 
 from gltex.camera import Camera, Intrinsics, gl_matrix_bytes, gl_projection
-from gltex.canvas import Canvas, make_canvas
+from gltex.canvas import Canvas, canvas_for  # noqa: F401 (canvas_for re-exported)
 from gltex.errors import InputError
 
 OUTPUTS = ("rgb", "alpha", "mask", "labels", "depth")
 _VERTEX_DTYPE = np.dtype([("pos", "<f4", 3), ("uv", "<f4", 2), ("label", "<u4")])
-
-# --- canvas cache ---------------------------------------------------------------------
-
-_CANVAS_CACHE: "OrderedDict[tuple, Canvas]" = OrderedDict()
-_CANVAS_LOCK = threading.Lock()
-CANVAS_CACHE_SIZE = 6
-
-
-def canvas_for(intr: Intrinsics, scale: float = 1.0) -> Canvas:
-    """``make_canvas(intr, scale=scale)``, cached for the last few intrinsics (LRU).
-
-    Building the distortion map costs seconds at 2 MP, so cameras sharing a lens share it.
-    Thread-safe.
-    """
-    key = (intr.width, intr.height, intr.fx, intr.fy, intr.cx, intr.cy,
-           tuple(intr.dist.tolist()), float(scale))
-    with _CANVAS_LOCK:
-        canvas = _CANVAS_CACHE.get(key)
-        if canvas is None:
-            canvas = make_canvas(intr, scale=scale)
-            _CANVAS_CACHE[key] = canvas
-            while len(_CANVAS_CACHE) > CANVAS_CACHE_SIZE:
-                _CANVAS_CACHE.popitem(last=False)
-        else:
-            _CANVAS_CACHE.move_to_end(key)
-        return canvas
 
 
 # --- results --------------------------------------------------------------------------

@@ -30,7 +30,7 @@ import moderngl
 import numpy as np
 
 from gltex.camera import Camera, gl_matrix_bytes, gl_projection
-from gltex.canvas import Canvas, make_canvas
+from gltex.canvas import Canvas, canvas_for
 from gltex.errors import InputError
 from gltex.gl.context import GLContext
 
@@ -91,8 +91,7 @@ class LabelDepthRenderer:
         self._fbo = None
         self._fbo_size = None
         self._attachments = ()
-        self._canvases: dict[tuple, Canvas] = {}
-        self._ray_maps: dict[int, object] = {}  # id(canvas) -> RG32F texture
+        self._ray_maps: dict[int, tuple] = {}  # id(canvas) -> (canvas, RG32F texture)
         self._photo_fbo = None
         self._photo_size = None
         self._photo_attachments = ()
@@ -160,14 +159,18 @@ class LabelDepthRenderer:
         return prog, self._resolve_vaos[key]
 
     def _ray_map(self, canvas: Canvas):
+        """RG32F texture of the canvas's ray map (kept with the canvas it was made from)."""
         key = id(canvas)
-        if key not in self._ray_maps:
+        held = self._ray_maps.get(key)
+        if held is None or held[0] is not canvas:
+            if held is not None:
+                held[1].release()
             W, H = canvas.photo.size
             data = np.dstack([canvas.map_x, canvas.map_y]).astype(np.float32)
             tex = self.gl.ctx.texture((W, H), 2, data.tobytes(), dtype="f4")
             tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
-            self._ray_maps[key] = tex
-        return self._ray_maps[key]
+            self._ray_maps[key] = held = (canvas, tex)
+        return held[1]
 
     def release(self):
         self._release_fbo()
@@ -175,7 +178,7 @@ class LabelDepthRenderer:
             self._photo_fbo.release()
             for a in self._photo_attachments:
                 a.release()
-        for tex in self._ray_maps.values():
+        for _, tex in self._ray_maps.values():
             tex.release()
         for vao in self._resolve_vaos.values():
             vao.release()
@@ -190,18 +193,13 @@ class LabelDepthRenderer:
         self.release()
 
     def canvas_for(self, camera: Camera) -> Canvas:
-        """The pinhole canvas of this camera's intrinsics (cached per intrinsics)."""
-        intr = camera.intrinsics
-        key = (intr.width, intr.height, intr.fx, intr.fy, intr.cx, intr.cy,
-               tuple(intr.dist), self.canvas_scale)
-        if key not in self._canvases:
-            if len(self._canvases) > 8:
-                self._canvases.clear()
-                for tex in self._ray_maps.values():
-                    tex.release()
-                self._ray_maps.clear()
-            self._canvases[key] = make_canvas(intr, scale=self.canvas_scale)
-        return self._canvases[key]
+        """The pinhole canvas of this camera's intrinsics (process-wide LRU cache)."""
+        canvas = canvas_for(camera.intrinsics, self.canvas_scale)
+        if len(self._ray_maps) > 8 and id(canvas) not in self._ray_maps:
+            for _, tex in self._ray_maps.values():
+                tex.release()
+            self._ray_maps.clear()
+        return canvas
 
     def near_far(self, camera: Camera) -> tuple[float, float]:
         """Near/far planes (m) bracketing the mesh's bounding box in this camera."""
