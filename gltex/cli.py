@@ -70,8 +70,10 @@ def _add_demo(sub) -> None:
     p = sub.add_parser(
         "demo", help="run the pipeline on the bundled sample scene",
         description=(
-            "Generate (or reuse) the sample scene in --dir and run every gltex stage that "
-            "is built on it, printing what each produced."))
+            "Generate (or reuse) the procedural sample scene in --dir, texture it with its "
+            "true poses (façade mode unless --mode atlas), write DIR/out/model.glb, .obj, "
+            ".dae, .gml, a thumbnail and model.json, and score the result against the "
+            "held-out ground-truth views (PSNR, SSIM, coverage, the region behind the tree)."))
     p.add_argument("--dir", type=Path, default=DEFAULT_SAMPLE_DIR,
                    help=f"work directory (default ./{DEFAULT_SAMPLE_DIR})")
     p.add_argument("--seed", type=int, default=0)
