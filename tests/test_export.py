@@ -418,3 +418,21 @@ def test_atomic_write_cleans_up_on_failure(tmp_path, monkeypatch):
     with pytest.raises(OSError, match="simulated"):
         export_model(box_model(), tmp_path, "obj")
     assert [p.name for p in tmp_path.iterdir()] == ["a.bin"] and target.read_bytes() == b"old"
+
+
+def test_write_outputs_encodes_each_texture_once(tmp_path, monkeypatch):
+    import gltex.export.atomic as atomic
+    from gltex.texture.output import ALL_FORMATS, write_outputs
+    from gltex.texture.pipeline import TextureResult
+
+    model = box_model()
+    calls = []
+    real = atomic._encode_png
+    monkeypatch.setattr(atomic, "_encode_png", lambda img: calls.append(1) or real(img))
+    paths = write_outputs(TextureResult(model, {}), tmp_path, ALL_FORMATS, thumbnail_size=None)
+    assert {"glb", "obj", "dae", "citygml", "sidecar"} <= set(paths)
+    assert len(calls) == len(atomic.used_textures(model))
+    # outside write_outputs every export encodes afresh (arrays may change between calls)
+    calls.clear()
+    export_model(model, tmp_path / "again", ["obj", "dae"])
+    assert len(calls) == 2 * len(atomic.used_textures(model))

@@ -82,8 +82,35 @@ def staged_output(main_path: str | Path) -> Iterator[Stage]:
         shutil.rmtree(tmp_dir)
 
 
+_PNG_MEMO: dict | None = None
+
+
+@contextmanager
+def shared_png_encoding() -> Iterator[None]:
+    """Within this block each texture array is PNG-encoded once, however many formats
+    write it (the arrays must not change inside the block)."""
+    global _PNG_MEMO
+    previous, _PNG_MEMO = _PNG_MEMO, {}
+    try:
+        yield
+    finally:
+        _PNG_MEMO = previous
+
+
 def encode_png(image: np.ndarray) -> bytes:
     """PNG bytes of an (H, W, 4) uint8 RGBA image (row 0 at the top). All exporters use this."""
+    memo = _PNG_MEMO
+    if memo is not None:
+        held = memo.get(id(image))
+        if held is not None and held[0] is image:
+            return held[1]
+    data = _encode_png(image)
+    if memo is not None:
+        memo[id(image)] = (image, data)  # holding the array keeps its id from being reused
+    return data
+
+
+def _encode_png(image: np.ndarray) -> bytes:
     buf = io.BytesIO()
     Image.fromarray(np.ascontiguousarray(image), "RGBA").save(buf, format="PNG", compress_level=1)
     return buf.getvalue()

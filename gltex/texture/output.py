@@ -14,7 +14,7 @@ from typing import Sequence
 import numpy as np
 
 from gltex.export import EXPORTERS, export_model, write_sidecar
-from gltex.export.atomic import atomic_write_bytes, encode_png
+from gltex.export.atomic import atomic_write_bytes, encode_png, shared_png_encoding
 from gltex.progress import ProgressFn, silent
 from gltex.texture.pipeline import TextureResult
 from gltex.thumbnail import render_thumbnail
@@ -30,9 +30,10 @@ def write_outputs(result: TextureResult, out_dir: str | Path, formats: Sequence[
     formats = list(dict.fromkeys(["glb", *[f.lower() for f in formats]]))
     t0 = time.perf_counter()
     paths: dict[str, Path] = {}
-    for i, fmt in enumerate(formats):
-        paths.update(export_model(result.model, out_dir, [fmt], basename=basename))
-        progress("export", i + 1, len(formats) + 1)
+    with shared_png_encoding():
+        for i, fmt in enumerate(formats):
+            paths.update(export_model(result.model, out_dir, [fmt], basename=basename))
+            progress("export", i + 1, len(formats) + 1)
     if thumbnail_size:
         from gltex.gl import get_context
 
