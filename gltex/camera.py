@@ -113,17 +113,23 @@ class Intrinsics:
             return xy_d.copy()
         xy = xy_d.copy()
         for _ in range(iterations):
-            residual = self.distort(xy) - xy_d
-            J = self._distort_jacobian(xy)
-            det = J[..., 0, 0] * J[..., 1, 1] - J[..., 0, 1] * J[..., 1, 0]
-            det = np.where(np.abs(det) < 1e-12, 1e-12, det)
-            dx = (J[..., 1, 1] * residual[..., 0] - J[..., 0, 1] * residual[..., 1]) / det
-            dy = (-J[..., 1, 0] * residual[..., 0] + J[..., 0, 0] * residual[..., 1]) / det
-            xy[..., 0] -= dx
-            xy[..., 1] -= dy
+            residual = self.undistort_step(xy, xy_d)
             if np.max(np.abs(residual), initial=0.0) < tol:
                 break
         return xy
+
+    def undistort_step(self, xy: np.ndarray, xy_d: np.ndarray) -> np.ndarray:
+        """One Gauss-Newton step of ``distort(xy) = xy_d``, updating ``xy`` (n, 2) in place;
+        returns the residual before the step."""
+        residual = self.distort(xy) - xy_d
+        J = self._distort_jacobian(xy)
+        det = J[..., 0, 0] * J[..., 1, 1] - J[..., 0, 1] * J[..., 1, 0]
+        det = np.where(np.abs(det) < 1e-12, 1e-12, det)
+        dx = (J[..., 1, 1] * residual[..., 0] - J[..., 0, 1] * residual[..., 1]) / det
+        dy = (-J[..., 1, 0] * residual[..., 0] + J[..., 0, 0] * residual[..., 1]) / det
+        xy[..., 0] -= dx
+        xy[..., 1] -= dy
+        return residual
 
     def _distort_jacobian(self, xy: np.ndarray) -> np.ndarray:
         k1, k2, p1, p2, k3, k4, k5, k6 = self.dist
@@ -283,6 +289,20 @@ class Camera:
         with np.errstate(divide="ignore", invalid="ignore"):
             xy = Xc[..., :2] / z[..., None]
         return self.intrinsics.pixels_from_normalized(self.intrinsics.distort(xy)), z
+
+    def pixel_indices(self, X_world: np.ndarray, shape: tuple[int, int], border: int = 0
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(col, row, ok) of the pixel nearest to each world point's projection, (n,) each;
+        ok where the point is in front of the camera and the pixel lies at least
+        ``border`` pixels inside an image of ``shape`` (rows, cols)."""
+        px, z = self.project(X_world)
+        front = (z > 0) & np.isfinite(px).all(axis=1)
+        px = np.where(front[:, None], np.clip(px, -1e9, 1e9), -1e9)  # behind: off the image
+        ix = np.rint(px[:, 0]).astype(np.int64)
+        iy = np.rint(px[:, 1]).astype(np.int64)
+        h, w = shape
+        ok = front & (ix >= border) & (iy >= border) & (ix < w - border) & (iy < h - border)
+        return ix, iy, ok
 
     def rays(self, px: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Distorted pixels (n, 2) -> (origin (3,), unit directions (n, 3)) in world.

@@ -143,12 +143,7 @@ def undistortion_grid(photo: Intrinsics, step: int = 16, newton_steps: int = 0
         target = photo.normalized_from_pixels(np.stack([gx, gy], -1))
         xy = np.stack([xy_x[r0:r1], xy_y[r0:r1]], -1)
         for _ in range(newton_steps):
-            residual = photo.distort(xy) - target
-            J = photo._distort_jacobian(xy)
-            det = J[..., 0, 0] * J[..., 1, 1] - J[..., 0, 1] * J[..., 1, 0]
-            det = np.where(np.abs(det) < 1e-12, 1e-12, det)
-            xy[..., 0] -= (J[..., 1, 1] * residual[..., 0] - J[..., 0, 1] * residual[..., 1]) / det
-            xy[..., 1] -= (-J[..., 1, 0] * residual[..., 0] + J[..., 0, 0] * residual[..., 1]) / det
+            photo.undistort_step(xy, target)
         xy_x[r0:r1], xy_y[r0:r1] = xy[..., 0], xy[..., 1]
     return xy_x, xy_y
 

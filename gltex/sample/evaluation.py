@@ -60,13 +60,7 @@ def _surface_masks(smp, train: SampleVisibility, cam, labels, depth):
     seen = np.zeros(len(pts), bool)
     treed = np.zeros(len(pts), bool)
     for tcam, lab, tr in zip(smp.cameras, train.mesh_labels, train.tree):
-        px, z = tcam.project(pts)
-        h, w = lab.shape
-        front = (z > 0) & np.isfinite(px).all(axis=1)
-        px = np.where(front[:, None], np.clip(px, -1e9, 1e9), -10.0)
-        ix = np.rint(px[:, 0]).astype(np.int64)
-        iy = np.rint(px[:, 1]).astype(np.int64)
-        ok = front & (ix >= 0) & (iy >= 0) & (ix < w) & (iy < h)
+        ix, iy, ok = tcam.pixel_indices(pts, lab.shape)
         vis = np.zeros(len(pts), bool)
         vis[ok] = lab[iy[ok], ix[ok]] == face[ok]
         seen |= vis

@@ -37,6 +37,7 @@ from gltex.texture.colour import ColourObservations
 from gltex.texture.packing import pack_shelves
 from gltex.texture.resample import PageLayout
 from gltex.visibility import Visibility
+from gltex.visibility.culling import projected_areas
 
 PAD = 2
 INFEASIBLE = 1e6
@@ -63,19 +64,15 @@ class Chart:
         return f"chart_{self.chart_id}"
 
 
-def projected_areas(cameras: list[Camera], vertices: np.ndarray, faces: np.ndarray,
-                    face: np.ndarray, img: np.ndarray) -> np.ndarray:
-    """Pixel area of the projection of triangle face[k] into photo img[k] (pinhole,
-    unclipped, ignoring occlusion), for the given (face, photo) pairs."""
+def pair_pixel_areas(cameras: list[Camera], vertices: np.ndarray, faces: np.ndarray,
+                     face: np.ndarray, img: np.ndarray) -> np.ndarray:
+    """Unsigned pixel area of triangle face[k] projected into photo img[k] (unclipped,
+    ignoring occlusion), for the given (face, photo) pairs."""
     out = np.zeros(len(face))
     for i, cam in enumerate(cameras):
         sel = np.nonzero(img == i)[0]
-        if sel.size == 0:
-            continue
-        px, _ = cam.project(vertices[faces[face[sel]]].reshape(-1, 3))
-        px = px.reshape(-1, 3, 2)
-        e1, e2 = px[:, 1] - px[:, 0], px[:, 2] - px[:, 0]
-        out[sel] = 0.5 * np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
+        if sel.size:
+            out[sel] = np.abs(projected_areas(cam, vertices[faces[face[sel]]])[0])
     return out
 
 
@@ -93,27 +90,25 @@ def data_costs(vis: Visibility, centroid_obs: ColourObservations | None, gains: 
     face, img, q = coo.row, coo.col, coo.data
     cost = 1.0 - q / np.maximum(qmax[face], 1.0)
     if cameras is not None and occlusion > 0:
-        area = projected_areas(cameras, vertices, faces, face, img)
+        area = pair_pixel_areas(cameras, vertices, faces, face, img)
         seen = np.clip(q / np.maximum(area, 1.0), 0.0, 1.0)
         cost = cost + occlusion * np.where(area >= 4.0, 1.0 - seen, 0.0)
     if centroid_obs is not None and centroid_obs.photo and consistency > 0:
         ph, fc, dev = colour_deviation(centroid_obs, gains, vis.n_faces)
         colour = np.full(len(face), 0.5)  # unknown where the centroid itself is hidden
-        key_obs = fc.astype(np.int64) * vis.n_images + ph
+        key_obs = fc.astype(np.int64) * vis.n_images + ph  # ascending (colour_deviation)
         key = face.astype(np.int64) * vis.n_images + img
-        pos = np.searchsorted(np.sort(key_obs), key)
-        order = np.argsort(key_obs)
-        sorted_keys = key_obs[order]
-        hit = (pos < len(sorted_keys)) & (sorted_keys[np.minimum(pos, len(sorted_keys) - 1)]
-                                          == key)
-        colour[hit] = np.minimum(1.0, dev[order[pos[hit]]] / tau)
+        pos = np.minimum(np.searchsorted(key_obs, key), len(key_obs) - 1)
+        hit = key_obs[pos] == key
+        colour[hit] = np.minimum(1.0, dev[pos[hit]] / tau)
         cost = cost + consistency * colour
     return sp.csr_matrix((cost + 1e-3, (face, img)), shape=(vis.n_faces, vis.n_images))
 
 
 def colour_deviation(obs: ColourObservations, gains: np.ndarray, n_faces: int
                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(photo, face, deviation) per (photo, triangle) pair observed: the largest channel
+    """(photo, face, deviation) per (photo, triangle) pair observed, ordered by
+    face * n_photos + photo: the largest channel
     difference (8-bit units) between the photo's gain-corrected colour of one of the
     triangle's sample points and the median over the photos that see that point, the
     largest over the triangle's points."""

@@ -54,13 +54,7 @@ class ColourObservations:
         """Record the sample points that ``labels`` shows unoccluded in this photo."""
         if len(self.points) == 0:
             return
-        px, z = camera.project(self.points)
-        h, w = labels.shape
-        front = (z > 0) & np.isfinite(px).all(axis=1)
-        px = np.where(front[:, None], np.clip(px, -1e9, 1e9), -10.0)  # behind the camera: off the image
-        ix = np.rint(px[:, 0]).astype(np.int64)
-        iy = np.rint(px[:, 1]).astype(np.int64)
-        ok = front & (ix >= 1) & (iy >= 1) & (ix < w - 1) & (iy < h - 1)
+        ix, iy, ok = camera.pixel_indices(self.points, labels.shape, border=1)
         idx = np.nonzero(ok)[0]
         idx = idx[labels[iy[idx], ix[idx]] == self.point_face[idx] + 1]
         if idx.size == 0:

@@ -135,7 +135,6 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
     tri_rel = (vertices[faces[layout.face]] - origin).astype(np.float32)  # (k, 3, 3)
     nrm = np.repeat(normals[layout.face][:, None, :], 3, axis=1).astype(np.float32)
     results = []
-    n_batches_done = 0
     for page_index, (pw, ph) in enumerate(layout.page_sizes):
         color = ctx.texture((pw, ph), 4, dtype="f1")
         info = ctx.texture((pw, ph), 4, dtype="f1")
@@ -178,7 +177,6 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
             vao.render(moderngl.TRIANGLES)
             vao.release()
             vbo.release()
-            n_batches_done += 1
         out_c = np.frombuffer(fbo.read(attachment=0, components=4), np.uint8).reshape(ph, pw, 4)
         out_i = np.frombuffer(fbo.read(attachment=1, components=4), np.uint8).reshape(ph, pw, 4)
         results.append(PageResult(out_c.copy(), out_i.copy()))

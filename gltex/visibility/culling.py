@@ -68,3 +68,16 @@ def candidate_mask(center: np.ndarray, centroids: np.ndarray, normals: np.ndarra
     if options.max_distance is not None:
         keep &= dist <= options.max_distance
     return keep
+
+
+def projected_areas(camera, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray,
+                                                            np.ndarray]:
+    """(signed pixel area (k,), corner pixels (k, 3, 2), corner depths (k, 3)) of world
+    triangles (k, 3, 3) in a photo (through its distortion at the corners, unclipped, no
+    occlusion). The area is positive for a front-facing triangle (counter-clockwise seen
+    from outside: in pixel coordinates, whose y axis points down, its cross product is
+    negative)."""
+    px, z = camera.project(np.asarray(triangles, dtype=np.float64).reshape(-1, 3))
+    px = px.reshape(-1, 3, 2)
+    e1, e2 = px[:, 1] - px[:, 0], px[:, 2] - px[:, 0]
+    return -0.5 * (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]), px, z.reshape(-1, 3)
