@@ -204,14 +204,40 @@ def _run_texture(args) -> int:
     return 0
 
 
-# --- stages still to come ---------------------------------------------------------------
+# --- stages that live in their own package ----------------------------------------------
+#
+# Each entry names a module with ``HELP`` (one line), ``DESCRIPTION`` (the --help text,
+# file formats included), ``add_arguments(parser)`` and ``run(args) -> int``. A stage whose
+# module is not there yet is listed as not built and exits with status 3.
 
-_PENDING = {
-    "adjust": ("bundle adjustment with tie points, GCPs, control lines and GPS", "issue 5"),
-    "select": ("photo selection and texture-quality reports", "issue 6"),
-    "ortho": ("true orthophotos and DSM as GeoTIFF", "issue 8"),
-    "serve": ("HTTP job service with a GPU-resident scene cache", "issue 7"),
+_STAGE_MODULES = {
+    "adjust": ("gltex.adjust.cli", "bundle adjustment with tie points, GCPs, control lines "
+               "and GPS", "issue 5"),
+    "match": ("gltex.adjust.match_cli", "automatic SIFT tie points between photos", "issue 5"),
+    "select": ("gltex.select.cli", "photo selection and texture-quality reports", "issue 6"),
+    "ortho": ("gltex.ortho.cli", "true orthophotos and DSM as GeoTIFF", "issue 8"),
+    "serve": ("gltex.service.cli", "HTTP job service with a GPU-resident scene cache",
+              "issue 7"),
 }
+
+
+def _add_stage(sub, name: str, module_name: str, what: str, issue: str) -> None:
+    import importlib
+
+    try:
+        module = importlib.import_module(module_name)
+    except ModuleNotFoundError as err:
+        if err.name is None or not module_name.startswith(err.name):
+            raise
+        p = sub.add_parser(name, help=f"{what} [not built yet]",
+                           description=f"{what}. Not built yet in this version ({issue}).")
+        p.add_argument("rest", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
+        p.set_defaults(run=_not_built(name, issue))
+        return
+    p = sub.add_parser(name, help=module.HELP, description=module.DESCRIPTION,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    module.add_arguments(p)
+    p.set_defaults(run=module.run)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -228,11 +254,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_sample(sub)
     _add_visibility(sub)
     _add_texture(sub)
-    for name, (what, issue) in _PENDING.items():
-        p = sub.add_parser(name, help=f"{what} [not built yet]",
-                           description=f"{what}. Not built yet in this version ({issue}).")
-        p.add_argument("rest", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
-        p.set_defaults(run=_not_built(name, issue))
+    for name, (module_name, what, issue) in _STAGE_MODULES.items():
+        _add_stage(sub, name, module_name, what, issue)
     return parser
 
 

@@ -50,8 +50,10 @@ def test_cli_help_and_not_built_stage():
         assert run(cmd, "--help").returncode == 0
 
 
-def test_pending_stages_say_so_and_fail():
-    from gltex.cli import _PENDING, main
+def test_a_stage_whose_module_is_missing_says_so_and_exits_3(monkeypatch, capsys):
+    from gltex import cli
 
-    for name in _PENDING:
-        assert main([name]) == 3
+    monkeypatch.setitem(cli._STAGE_MODULES, "adjust",
+                        ("gltex.no_such_stage.cli", "bundle adjustment", "issue 5"))
+    assert cli.main(["adjust", "problem.txt"]) == 3
+    assert "not built yet" in capsys.readouterr().err
