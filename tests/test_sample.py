@@ -201,6 +201,8 @@ def test_tie_points_within_three_sigma(scene):
 
 
 def test_perturbed_poses(scene):
+    from gltex.sample.observations import PERTURB_ANGLE_DEG, PERTURB_POINT_M, PERTURB_SHIFT_M
+
     true = read_model(scene.path("colmap"))
     pert = read_model(scene.path("colmap_perturbed"))
     for i, im in true.images.items():
@@ -208,8 +210,12 @@ def test_perturbed_poses(scene):
         shift = np.linalg.norm(im.cam_from_world.center - jm.cam_from_world.center)
         dR = im.cam_from_world.R @ jm.cam_from_world.R.T
         ang = np.degrees(np.arccos(np.clip((np.trace(dR) - 1) / 2, -1, 1)))
-        assert 0.05 - 1e-9 <= shift <= 0.2 + 1e-9 and 0.2 - 1e-6 <= ang <= 0.5 + 1e-6
+        assert PERTURB_SHIFT_M[0] - 1e-6 <= shift <= PERTURB_SHIFT_M[1] + 1e-6
+        assert PERTURB_ANGLE_DEG[0] - 1e-6 <= ang <= PERTURB_ANGLE_DEG[1] + 1e-6
         np.testing.assert_array_equal(im.xys, jm.xys)
+    moved = np.array([np.linalg.norm(true.points3d[k].xyz - pert.points3d[k].xyz)
+                      for k in true.points3d])
+    assert moved.min() >= PERTURB_POINT_M[0] - 1e-6 and moved.max() <= PERTURB_POINT_M[1] + 1e-6
 
 
 def test_gcp_lines_gps_lie_on_projections(scene):
@@ -228,14 +234,15 @@ def test_gcp_lines_gps_lie_on_projections(scene):
         dense = a + np.linspace(0, 1, 2001)[:, None] * (b - a)
         for o in ln["observations"]:
             curve = project_cv(cams[o["image"]], dense)  # the distorted (curved) projection
-            xy = np.array(o["xy"])
+            xy = np.array(o["points"])
             d = np.min(np.linalg.norm(xy[:, None] - curve[None], axis=2), axis=1)
             assert d.max() < 5 * ln["sigma_px"]
             n_obs += 1
     assert n_obs >= 15
-    gps = json.loads(scene.path("gps").read_text())["images"]
-    off = np.array([np.array(g["xyz"]) - cams[g["name"]].center for g in gps])
-    assert np.all(np.abs(off) < 5 * gps[0]["sigma"]) and np.abs(off).max() > 0.3
+    gps = json.loads(scene.path("gps").read_text())
+    off = np.array([np.array(xyz) - cams[name].center for name, xyz in gps["positions"].items()])
+    assert len(off) == len(cams)
+    assert np.all(np.abs(off) < 5 * np.array(gps["sigma"])) and np.abs(off).max() > 0.3
 
 
 def test_tree_occludes_a_wall_in_some_photos_only(scene, gl):
@@ -306,3 +313,15 @@ def test_colmap_model_round_trips_byte_for_byte(scene, tmp_path):
     for p in model.points3d.values():
         for image_id, idx in p.track:
             assert model.images[image_id].point3d_ids[idx] == p.point3d_id
+
+
+def test_control_files_follow_the_documented_schemas(scene):
+    from gltex.io.control import read_gcps, read_gps, read_lines
+
+    names = {c.name for c in scene.cameras}
+    gcps = read_gcps(scene.path("gcp"))
+    lines = read_lines(scene.path("lines"))
+    gps = read_gps(scene.path("gps"))
+    assert len(gcps) == 8 and len(lines) >= 4 and set(gps.positions) == names
+    assert all(n in names for g in gcps for n, _ in g.observations)
+    assert all(n in names for ln in lines for n, _ in ln.observations)

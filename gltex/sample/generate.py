@@ -180,7 +180,7 @@ def generate_sample(out_dir, *, seed: int = 0, n_photos: int | None = None,
             for n, sp in zip(edge_names, edge_pts):
                 xy = obs.line_observation(cam, sp, out.labels, out.depth, rng_meas)
                 if xy is not None:
-                    line_obs[n].append({"image": cam.name, "xy": xy})
+                    line_obs[n].append({"image": cam.name, "points": xy})
             effects.append(fx)
             photo_meta.append({"name": cam.name, "path": rel, "camera_id": spec.lens + 1,
                                "lens": LENS_NAMES[spec.lens], "height_class": spec.height_class,
@@ -226,7 +226,8 @@ def generate_sample(out_dir, *, seed: int = 0, n_photos: int | None = None,
                                      np.array(tracks[s], np.int64))
                 for s, p in enumerate(chosen)}
     write_model(ColmapModel(colmap_cams, images_true, points3d), root / "sparse")
-    write_model(ColmapModel(colmap_cams, images_pert, points3d), root / "sparse_perturbed")
+    points3d_pert = obs.perturb_points(points3d, np.random.default_rng([seed, 7]))
+    write_model(ColmapModel(colmap_cams, images_pert, points3d_pert), root / "sparse_perturbed")
     files["colmap"], files["colmap_perturbed"] = "sparse", "sparse_perturbed"
     put("gcp", "gcp.json", write_json, {"points": [
         {"id": f"GCP{k + 1:02d}", "name": n, "xyz": gcp_xyz[k], "sigma": obs.GCP_SIGMA_M,
@@ -236,9 +237,10 @@ def generate_sample(out_dir, *, seed: int = 0, n_photos: int | None = None,
          "sigma_px": obs.LINE_SIGMA_PX, "observations": line_obs[n]}
         for k, n in enumerate(edge_names)]}, None)
     rng_gps = np.random.default_rng([seed, 6])
-    put("gps", "gps.json", write_json, {"images": [
-        {"name": s.camera.name, "xyz": obs.gps_position(s.camera.center, rng_gps),
-         "sigma": obs.GPS_SIGMA_M} for s in specs]})
+    put("gps", "gps.json", write_json, {
+        "sigma": [obs.GPS_SIGMA_M] * 3,
+        "positions": {s.camera.name: obs.gps_position(s.camera.center, rng_gps)
+                      for s in specs}})
     progress("measurements", 1, 1)
 
     # --- held-out evaluation views -------------------------------------------------------
@@ -293,8 +295,7 @@ def generate_sample(out_dir, *, seed: int = 0, n_photos: int | None = None,
         "photos": photo_meta,
         "colmap": {"true": "sparse", "perturbed": "sparse_perturbed",
                    "n_points3d": len(points3d), "tie_sigma_px": obs.TIE_SIGMA_PX,
-                   "perturbation": "camera centres moved 0.05-0.2 m, rotations 0.2-0.5 deg; "
-                                   "3D points and 2D observations as in sparse/"},
+                   "perturbation": obs.PERTURBATION_DOC},
         "gcp": {"path": files["gcp"], "sigma_px": obs.GCP_SIGMA_PX,
                 "note": "xyz exact; sigma = nominal survey accuracy"},
         "lines": {"path": files["lines"], "sample_step_m": obs.LINE_STEP_M},

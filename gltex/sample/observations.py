@@ -138,17 +138,40 @@ def line_observation(camera: Camera, samples: np.ndarray, labels, depth,
     return p + rng.normal(0.0, LINE_SIGMA_PX, p.shape)
 
 
-def perturb_pose(pose: Pose, rng: np.random.Generator, shift=(0.05, 0.2),
-                 angle_deg=(0.2, 0.5)) -> Pose:
-    """The pose with its centre moved 0.05-0.2 m and rotated 0.2-0.5 degrees (random axes)."""
+PERTURB_SHIFT_M = (0.3, 0.7)
+PERTURB_ANGLE_DEG = (0.7, 1.3)
+PERTURB_POINT_M = (0.1, 0.3)
+PERTURBATION_DOC = (f"camera centres moved {PERTURB_SHIFT_M[0]}-{PERTURB_SHIFT_M[1]} m and "
+                    f"rotated {PERTURB_ANGLE_DEG[0]}-{PERTURB_ANGLE_DEG[1]} deg about random "
+                    f"axes; 3D points moved {PERTURB_POINT_M[0]}-{PERTURB_POINT_M[1]} m in "
+                    "random directions; 2D observations as in sparse/")
+
+
+def _random_unit(rng: np.random.Generator, n: int | None = None) -> np.ndarray:
+    d = rng.normal(size=3 if n is None else (n, 3))
+    return d / np.linalg.norm(d, axis=-1, keepdims=True)
+
+
+def perturb_pose(pose: Pose, rng: np.random.Generator, shift=PERTURB_SHIFT_M,
+                 angle_deg=PERTURB_ANGLE_DEG) -> Pose:
+    """The pose with its centre moved ``shift`` m and rotated ``angle_deg`` degrees
+    (uniform in the ranges, random directions and axes)."""
     from scipy.spatial.transform import Rotation
 
-    d = rng.normal(size=3)
-    d *= rng.uniform(*shift) / np.linalg.norm(d)
-    axis = rng.normal(size=3)
-    axis /= np.linalg.norm(axis)
+    d = _random_unit(rng) * rng.uniform(*shift)
+    axis = _random_unit(rng)
     dR = Rotation.from_rotvec(axis * np.deg2rad(rng.uniform(*angle_deg))).as_matrix()
     return Pose.from_center(dR @ pose.R, pose.center + d)
+
+
+def perturb_points(points3d: dict, rng: np.random.Generator, shift=PERTURB_POINT_M) -> dict:
+    """COLMAP points3D with each position moved ``shift`` m in a random direction
+    (tracks, colours and errors kept)."""
+    from dataclasses import replace
+
+    ids = sorted(points3d)
+    d = _random_unit(rng, len(ids)) * rng.uniform(*shift, size=(len(ids), 1))
+    return {i: replace(points3d[i], xyz=points3d[i].xyz + d[k]) for k, i in enumerate(ids)}
 
 
 def gps_position(center: np.ndarray, rng: np.random.Generator) -> np.ndarray:
