@@ -177,6 +177,9 @@ def _add_texture(sub) -> None:
     p.add_argument("--no-colour-adjust", action="store_true",
                    help="do not solve per-photo exposure gains")
     p.add_argument("--crs", default=None, help="CRS of the world frame, e.g. EPSG:2154")
+    p.add_argument("--images-from", type=Path, default=None, metavar="SELECTION_JSON",
+                   help="texture with the photos listed under \"selected\" in this "
+                        "selection.json only (from `gltex select`)")
     p.set_defaults(run=_run_texture)
 
 
@@ -190,7 +193,13 @@ def _run_texture(args) -> int:
                              max_texels=args.max_texels, page_size=args.page_size,
                              colour_adjust=not args.no_colour_adjust)
     t0 = time.perf_counter()
-    scene = load_scene(args.mesh, args.colmap, args.images)
+    scene = load_scene(args.mesh, args.colmap, args.images,
+                       check_photos=args.images_from is None)
+    if args.images_from is not None:  # only the selected photos need to be there
+        from gltex.select.selection_file import cameras_in_selection, check_photo_sizes
+
+        scene = scene.with_cameras(cameras_in_selection(scene.cameras, args.images_from))
+        check_photo_sizes(scene, args.colmap)
     progress = TerminalProgress()
     result = texture_scene(scene, options, progress=progress)
     result.model.crs = args.crs

@@ -1,0 +1,8 @@
+#version 430
+// Flat per-triangle colour (gltex.select.maps); shading is baked into the colour.
+flat in vec3 v_color;
+out vec4 f_color;
+
+void main() {
+    f_color = vec4(v_color, 1.0);
+}
