@@ -80,24 +80,28 @@ def triangle_candidates(vis: Visibility, faces_of: np.ndarray, fallback: tuple[i
     in ``suspect`` (faces x photos: their colour of the triangle disagrees with the other
     photos) unless no other photo sees it. Triangles no photo sees get ``fallback``."""
     counts = vis.pixel_counts.T.tocsr()[faces_of]
-    sus = suspect[faces_of] if suspect is not None else None
+    sus = suspect[faces_of].tocsr() if suspect is not None else None
+    # rows read straight from the CSR arrays (getrow per triangle costs more than the rest)
+    indptr, indices, data = counts.indptr, counts.indices, counts.data
     out = []
     for k in range(len(faces_of)):
-        row = counts.getrow(k)
-        if row.nnz == 0:
+        lo, hi = indptr[k], indptr[k + 1]
+        if hi == lo:
             out.append(fallback)
             continue
-        photos, score = row.indices, row.data
+        photos, score = indices[lo:hi], data[lo:hi]
         if allowed is not None:
-            keep = np.isin(photos, list(allowed))
+            keep = np.fromiter((int(i) in allowed for i in photos), bool, hi - lo)
             if not keep.any():
                 out.append(fallback)
                 continue
             photos, score = photos[keep], score[keep]
         if sus is not None:
-            good = ~np.isin(photos, sus.getrow(k).indices)
-            if good.any():
-                photos, score = photos[good], score[good]
+            flagged = set(sus.indices[sus.indptr[k]:sus.indptr[k + 1]].tolist())
+            if flagged:
+                good = np.fromiter((int(i) not in flagged for i in photos), bool, len(photos))
+                if good.any():
+                    photos, score = photos[good], score[good]
         order = np.argsort(-score, kind="stable")[:max_candidates]
         out.append(tuple(sorted(int(i) for i in photos[order])))
     return out

@@ -89,6 +89,16 @@ class PhotoLayers:
         self.depths.write(depth.tobytes(), viewport=(0, 0, layer, w, h, 1))
         self.uploads += 1
 
+    def invalidate(self, photos) -> None:
+        """Forget the layers of ``photos`` (their pose, hence their depth buffer, changed):
+        the next ``ensure`` uploads them again."""
+        for p in photos:
+            self._layer_of.pop(int(p), None)
+
+    def nbytes(self) -> int:
+        """Memory of the two array textures (RGBA8 + R32F per layer), bytes."""
+        return self.capacity * self.width * self.height * 8
+
     def can_add(self, photos: set[int]) -> bool:
         """Whether ``photos`` can become resident without evicting what a batch uses."""
         return len(set(self._layer_of) | photos) <= self.capacity

@@ -81,59 +81,66 @@ def segment_scene(scene: Scene, options: TextureOptions) -> FacadeSegmentation:
                            dist_tol=tol)
 
 
-def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
-                  gl: GLContext | None = None, progress: ProgressFn = silent
-                  ) -> TextureResult:
-    """Texture ``scene`` (mesh + cameras + photos) and return the textured model."""
-    gl = gl or get_context()
-    timings = {}
-    t0 = time.perf_counter()
-    mesh, cameras = scene.mesh, scene.cameras
-    vertices, faces = mesh.vertices, mesh.faces
-    seg = segment_scene(scene, options)
+def facade_index_of_faces(seg: FacadeSegmentation) -> np.ndarray:
+    """(m,) façade of every triangle for visibility; triangles of no façade get
+    ``len(seg.facades)`` (one extra group)."""
     n_facades = len(seg.facades)
-    facade_of_face = np.where(seg.facade_of_face >= 0, seg.facade_of_face, n_facades)
-    timings["facades_s"] = time.perf_counter() - t0
+    return np.where(seg.facade_of_face >= 0, seg.facade_of_face, n_facades)
 
-    # decoded photos are cached in a quarter of the budget (they save a JPEG decode per
-    # upload); the GPU photo layers get the budget (host memory on a software renderer)
-    cache = PhotoCache(options.photo_budget_bytes // 4)
 
-    def photo(i: int) -> np.ndarray:
-        cam = cameras[i]
-        return cache.get(scene.photo_path(cam), cam.intrinsics.size)
-
-    t0 = time.perf_counter()
+def colour_observers(vertices: np.ndarray, faces: np.ndarray, options: TextureOptions
+                     ) -> tuple[ColourObservations, ColourObservations]:
+    """Empty (surface-sample, triangle-centroid) colour observations: the first feeds the
+    gains, the second the photo-consistency of each triangle across photos."""
     pts, pts_face = sample_surface_points(vertices, faces, options.colour_points)
     obs = ColourObservations(pts, pts_face)
-    # photo-consistency of each triangle's centroid colour across the photos that see it
     centroid_obs = ColourObservations(vertices[faces].mean(axis=1),
                                       np.arange(len(faces), dtype=np.int64))
+    return obs, centroid_obs
 
-    def on_buffers(i, cam, buf):
-        if options.colour_adjust:
-            obs.add(i, cam, buf.labels, photo(i))
-        if centroid_obs is not None:
-            centroid_obs.add(i, cam, buf.labels, photo(i))
-    vis = compute_visibility(gl, vertices, faces, cameras, origin=scene.origin,
-                             facade_of_face=facade_of_face,
-                             options=CullingOptions(max_angle_deg=options.max_angle_deg),
-                             on_buffers=on_buffers, progress=progress)
-    timings["visibility_s"] = time.perf_counter() - t0
+
+def check_visibility(scene: Scene, vis) -> list[str]:
+    """Raise InputError when no photo sees the mesh; return the photos that see nothing."""
     if vis.pixel_counts.nnz == 0:
         raise InputError("no photo sees any triangle of the mesh: check that the COLMAP model "
                          "and the mesh are in the same world frame", scene.mesh.source)
-    blind = [c.name for c, n in zip(cameras, vis.pixel_counts.getnnz(axis=1)) if n == 0]
-    t0 = time.perf_counter()
-    gains = (solve_gains(obs, len(cameras)) if options.colour_adjust
-             else np.ones((len(cameras), 3)))
-    timings["colour_s"] = time.perf_counter() - t0
+    return [c.name for c, n in zip(scene.cameras, vis.pixel_counts.getnnz(axis=1)) if n == 0]
 
-    t0 = time.perf_counter()
-    extra = {}
+
+def scene_gains(obs: ColourObservations, n_photos: int, options: TextureOptions
+                ) -> np.ndarray:
+    """(n_photos, 3) exposure gains (ones without colour adjustment)."""
+    return (solve_gains(obs, n_photos) if options.colour_adjust
+            else np.ones((n_photos, 3)))
+
+
+def layer_capacity(cameras, options: TextureOptions) -> int:
+    """GPU photo layers the run uses (the façade layout bounds photos per façade by it)."""
     w = max(c.intrinsics.width for c in cameras)
     h = max(c.intrinsics.height for c in cameras)
-    capacity = layers_for_budget(w, h, options.photo_budget_bytes, len(cameras))
+    return layers_for_budget(w, h, options.photo_budget_bytes, len(cameras))
+
+
+@dataclass
+class LayoutPlan:
+    """What the layout stage decided: the PageLayout to resample, per-rectangle
+    placements (FacadeTexture or Chart), face UVs (m, 3, 2) glTF convention (NaN where
+    untextured), the shader settings and extra report items (photo_of_face, ...)."""
+
+    layout: object
+    placed: list
+    uvs: np.ndarray
+    resample_options: ResampleOptions
+    extra: dict
+
+
+def plan_layout(scene: Scene, seg: FacadeSegmentation, vis, gains: np.ndarray,
+                centroid_obs: ColourObservations, options: TextureOptions, capacity: int
+                ) -> LayoutPlan:
+    """Choose photos and place every façade (or chart) into texture pages (CPU only)."""
+    mesh, cameras = scene.mesh, scene.cameras
+    vertices, faces = mesh.vertices, mesh.faces
+    extra = {}
     if options.mode == "facade":
         from gltex.texture.atlas import choose_photos, suspect_photos
 
@@ -172,55 +179,125 @@ def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
         extra["mrf_energy"] = energy
         extra["photo_of_face"] = labels
         resample_opts = ResampleOptions(max_angle_deg=89.0, robust=False, best_only=True)
+    return LayoutPlan(layout, placed, uvs, resample_opts, extra)
+
+
+def reference_resolution(placed: list) -> float:
+    """Texels per metre the resampling weights photos against (median over rectangles)."""
+    gsd_values = [p.gsd for p in placed] or [1.0]
+    return 1.0 / float(np.median(gsd_values))
+
+
+def fill_placed(color: np.ndarray, info: np.ndarray, p, options: TextureOptions):
+    """Fill the holes of one placed rectangle of a page in place (``color``/``info`` are
+    the page's arrays); returns its FillStats."""
+    sl = np.s_[p.y:p.y + p.height, p.x:p.x + p.width]
+    inner = (p.width - 2 * PAD) * (p.height - 2 * PAD)
+    max_hole = options.max_hole_texels or max(64, int(0.005 * inner))
+    return fill_rect(color[sl], info[sl], max_hole, options.unseen_rgb, pad=PAD)
+
+
+def build_model(scene: Scene, seg: FacadeSegmentation, plan: LayoutPlan,
+                textures: list[np.ndarray], options: TextureOptions) -> TexturedModel:
+    """The TexturedModel of a layout and its filled texture pages (no metadata yet)."""
+    mesh = scene.mesh
+    face_texture = np.full(len(mesh.faces), -1, np.int32)
+    face_texture[plan.layout.face] = plan.layout.page
+    uvs = np.where(np.isnan(plan.uvs), 0.0, plan.uvs)
+    prefix = "facades" if options.mode == "facade" else "atlas"
+    return TexturedModel(
+        vertices=mesh.vertices, faces=mesh.faces, face_uvs=uvs, face_texture=face_texture,
+        textures=list(textures),
+        texture_names=[f"{prefix}_{i:02d}" for i in range(len(textures))],
+        facade_of_face=seg.facade_of_face,
+        facade_kinds=[f.kind for f in seg.facades], origin=scene.origin)
+
+
+def finish_report(report: dict, blind: list[str], extra: dict) -> dict:
+    """Add the visibility and layout items to ``_report``'s dict (in place)."""
+    report["photos_seeing_nothing"] = blind
+    if "suspect_pairs" in extra:
+        report["inconsistent_photo_triangle_pairs"] = extra["suspect_pairs"]
+    if "mrf_energy" in extra:
+        report["mrf_energy"] = [round(e, 3) for e in extra["mrf_energy"]]
+        report["n_charts"] = report["n_textured_rects"]
+    return report
+
+
+def texture_scene(scene: Scene, options: TextureOptions = TextureOptions(), *,
+                  gl: GLContext | None = None, progress: ProgressFn = silent
+                  ) -> TextureResult:
+    """Texture ``scene`` (mesh + cameras + photos) and return the textured model.
+
+    The stages are the functions above; ``gltex.texture.resident.ResidentScene`` runs the
+    same ones and keeps their products to re-texture after pose updates.
+    """
+    gl = gl or get_context()
+    timings = {}
+    t0 = time.perf_counter()
+    mesh, cameras = scene.mesh, scene.cameras
+    vertices, faces = mesh.vertices, mesh.faces
+    seg = segment_scene(scene, options)
+    facade_of_face = facade_index_of_faces(seg)
+    timings["facades_s"] = time.perf_counter() - t0
+
+    # decoded photos are cached in a quarter of the budget (they save a JPEG decode per
+    # upload); the GPU photo layers get the budget (host memory on a software renderer)
+    cache = PhotoCache(options.photo_budget_bytes // 4)
+
+    def photo(i: int) -> np.ndarray:
+        cam = cameras[i]
+        return cache.get(scene.photo_path(cam), cam.intrinsics.size)
+
+    t0 = time.perf_counter()
+    obs, centroid_obs = colour_observers(vertices, faces, options)
+
+    def on_buffers(i, cam, buf):
+        if options.colour_adjust:
+            obs.add(i, cam, buf.labels, photo(i))
+        # photo-consistency of each triangle's centroid colour across the photos that see it
+        centroid_obs.add(i, cam, buf.labels, photo(i))
+    vis = compute_visibility(gl, vertices, faces, cameras, origin=scene.origin,
+                             facade_of_face=facade_of_face,
+                             options=CullingOptions(max_angle_deg=options.max_angle_deg),
+                             on_buffers=on_buffers, progress=progress)
+    timings["visibility_s"] = time.perf_counter() - t0
+    blind = check_visibility(scene, vis)
+    t0 = time.perf_counter()
+    gains = scene_gains(obs, len(cameras), options)
+    timings["colour_s"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    capacity = layer_capacity(cameras, options)
+    plan = plan_layout(scene, seg, vis, gains, centroid_obs, options, capacity)
     timings["layout_s"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
-    normals = mesh.face_normals
-    gsd_values = [p.gsd for p in placed] or [1.0]
-    ref_res = 1.0 / float(np.median(gsd_values))
     with LabelDepthRenderer(gl, vertices, faces, scene.origin) as depth_renderer:
         def depth(i: int) -> np.ndarray:
             return depth_renderer.render(cameras[i]).depth
 
         layers = PhotoLayers(gl, cameras, capacity, photo, depth)
         try:
-            pages = resample_pages(gl, layout, vertices, faces, normals, cameras, layers,
-                                   origin=scene.origin, gains=gains, ref_res=ref_res,
-                                   options=resample_opts, progress=progress)
+            pages = resample_pages(gl, plan.layout, vertices, faces, mesh.face_normals,
+                                   cameras, layers, origin=scene.origin, gains=gains,
+                                   ref_res=reference_resolution(plan.placed),
+                                   options=plan.resample_options, progress=progress)
         finally:
             layers.release()
     timings["resample_s"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
-    rect_stats = []
-    for p in placed:
-        page = pages[p.page]
-        sl = np.s_[p.y:p.y + p.height, p.x:p.x + p.width]
-        inner = (p.width - 2 * PAD) * (p.height - 2 * PAD)
-        max_hole = options.max_hole_texels or max(64, int(0.005 * inner))
-        rect_stats.append(fill_rect(page.color[sl], page.info[sl], max_hole,
-                                    options.unseen_rgb, pad=PAD))
+    rect_stats = [fill_placed(pages[p.page].color, pages[p.page].info, p, options)
+                  for p in plan.placed]
     timings["holes_s"] = time.perf_counter() - t0
 
-    face_texture = np.full(len(faces), -1, np.int32)
-    face_texture[layout.face] = layout.page
-    uvs = np.where(np.isnan(uvs), 0.0, uvs)
-    prefix = "facades" if options.mode == "facade" else "atlas"
-    model = TexturedModel(
-        vertices=vertices, faces=faces, face_uvs=uvs, face_texture=face_texture,
-        textures=[pg.color for pg in pages],
-        texture_names=[f"{prefix}_{i:02d}" for i in range(len(pages))],
-        facade_of_face=seg.facade_of_face,
-        facade_kinds=[f.kind for f in seg.facades], origin=scene.origin)
-    report = _report(scene, seg, placed, rect_stats, gains, options, timings, cache, layers)
-    report["photos_seeing_nothing"] = blind
-    if "suspect_pairs" in extra:
-        report["inconsistent_photo_triangle_pairs"] = extra["suspect_pairs"]
-    if "mrf_energy" in extra:
-        report["mrf_energy"] = [round(e, 3) for e in extra["mrf_energy"]]
-        report["n_charts"] = len(placed)
+    model = build_model(scene, seg, plan, [pg.color for pg in pages], options)
+    report = _report(scene, seg, plan.placed, rect_stats, gains, options, timings, cache,
+                     layers)
+    finish_report(report, blind, plan.extra)
     model.metadata = report
-    return TextureResult(model, report, extra.get("photo_of_face"))
+    return TextureResult(model, report, plan.extra.get("photo_of_face"))
 
 
 def _report(scene, seg, placed, rect_stats, gains, options, timings, cache, layers) -> dict:
