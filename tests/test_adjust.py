@@ -30,7 +30,10 @@ OPTIONS = AdjustOptions(tie_sigma_px=TIE_SIGMA, gcp_sigma_px=0.5)
 @pytest.fixture(scope="module")
 def sample(tmp_path_factory, gl):
     root = tmp_path_factory.mktemp("adjust") / "sample"
-    generate_sample(root, small=True, n_photos=14, gl=gl)
+    # 14 photos at the default preset's resolution and tie-point density (1600 x 1200,
+    # 3000 points): at 640 x 480 the 0.5 px noise alone leaves some photos ~0.1 deg off
+    generate_sample(root, small=True, n_photos=14, width=1600, height=1200, n_points=3000,
+                    gl=gl)
     assert read_model(root / "sparse").images, "the sample has no photos"
     return root
 
@@ -232,11 +235,10 @@ def test_perturbed_model_is_far_from_truth(sample, truth):
 def test_gcp_adjustment_recovers_the_poses(run_gcp, truth):
     problem, res = run_gcp
     rot, ctr = pose_errors(res.cameras, truth)
-    # every photo within 3.5 sigma of its a-posteriori std (GCPs alone leave some photos
-    # weakly determined: see the report), and the typical photo close to the truth
+    assert rot.max() <= 0.05 and ctr.max() <= 0.02, (rot, ctr)   # the issue's targets
+    # and every photo within 3.5 sigma of its a-posteriori std
     assert np.all(ctr <= 3.5 * np.linalg.norm(res.position_std, axis=1) + 1e-3)
     assert np.all(np.deg2rad(rot) <= 3.5 * np.deg2rad(np.linalg.norm(res.attitude_std, axis=1)))
-    assert np.median(rot) < 0.15 and np.median(ctr) < 0.04
     assert res.rms["tie"] == pytest.approx(TIE_SIGMA, rel=0.2)
     assert 0.9 < res.sigma0 < 1.1
     assert res.datum == "GCPs" and not res.rejected
@@ -245,9 +247,7 @@ def test_gcp_adjustment_recovers_the_poses(run_gcp, truth):
 def test_gcp_and_line_adjustment_meets_the_accuracy_targets(run_gcp_lines, truth):
     problem, res = run_gcp_lines
     rot, ctr = pose_errors(res.cameras, truth)
-    good = (rot <= 0.05) & (ctr <= 0.02)
-    assert good.sum() >= len(rot) - 1, (rot, ctr)   # one weakly observed photo may miss
-    assert ctr.max() <= 0.05
+    assert rot.max() <= 0.05 and ctr.max() <= 0.02, (rot, ctr)
     assert np.all(ctr <= 3.5 * np.linalg.norm(res.position_std, axis=1) + 1e-3)
     assert res.rms["tie"] == pytest.approx(TIE_SIGMA, rel=0.2)
     assert res.rms["line"] == pytest.approx(0.5, rel=0.2)
@@ -338,7 +338,8 @@ def test_gps_priors_alone_put_the_centroid_on_the_gps_mean(sample, truth):
     assert res.datum == "GPS"
     centres = np.array([c.center for c in res.cameras])
     measured = np.array([gps.positions[c.name] for c in res.cameras])
-    # to the solver's tolerance (the cost hardly changes along this weak direction)
-    assert np.allclose(centres.mean(0), measured.mean(0), atol=0.01)
+    # to the solver's tolerance: the mean's own std is 3 m / sqrt(14) = 0.8 m, and a 5 cm
+    # shift changes the cost by ~2e-3, below the stopping tolerance
+    assert np.allclose(centres.mean(0), measured.mean(0), atol=0.05)
     true_c = np.array([truth[c.name].center for c in res.cameras])
     assert similarity_transform(centres, true_c).rms < 0.05   # the shape is the ties'
