@@ -1,0 +1,127 @@
+"""Benchmark: re-texturing a resident scene after pose updates vs a full texture run.
+
+    python tools/bench_retexture.py [--preset default|small|both] [--sample-dir DIR]
+                                    [--camera NAME] [--gsd M] [--max-texels N]
+
+On the sample scene (generated once and cached: default preset 24 photos 1600 x 1200 in
+/tmp/gltex-bench-sample, small preset 14 photos 640 x 480 in /tmp/gltex-bench-sample-small),
+starting from the perturbed poses (sparse_perturbed/): times a full ``texture_scene``
+run, then ``ResidentScene.retexture`` after moving 1 camera and then 5 more cameras to
+their true poses (sparse/), prints the seconds, the ratios to the full run, the stage
+timings, which rectangles were re-textured (and why) and how far each re-texture is from
+a full run with the same poses (texels within 2 levels).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from gltex.gl import get_context  # noqa: E402
+from gltex.io.colmap import read_model  # noqa: E402
+from gltex.sample import generate_sample  # noqa: E402
+from gltex.scene import load_scene  # noqa: E402
+from gltex.texture.pipeline import TextureOptions, texture_scene  # noqa: E402
+from gltex.texture.resident import ResidentScene  # noqa: E402
+
+DIRS = {"default": Path("/tmp/gltex-bench-sample"),
+        "small": Path("/tmp/gltex-bench-sample-small")}
+
+
+def sample_dir(preset: str, override: str | None, gl) -> Path:
+    root = Path(override) if override else DIRS[preset]
+    if not (root / "sparse_perturbed" / "images.txt").is_file() and not (
+            root / "sparse_perturbed" / "images.bin").is_file():
+        print(f"generating the {preset} sample in {root} ...", flush=True)
+        if preset == "small":
+            generate_sample(root, small=True, n_photos=14, gl=gl)
+        else:
+            generate_sample(root, gl=gl)
+    return root
+
+
+def agreement(model, reference) -> tuple[float, int]:
+    """(fraction of texels within 2 levels in every channel, largest difference)."""
+    if [t.shape for t in model.textures] != [t.shape for t in reference.textures]:
+        return 0.0, 255
+    close = total = worst = 0
+    for a, b in zip(model.textures, reference.textures):
+        d = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=-1)
+        close += int((d <= 2).sum())
+        total += d.size
+        worst = max(worst, int(d.max()))
+    return close / total, worst
+
+
+def bench(preset: str, args, gl) -> None:
+    root = sample_dir(preset, args.sample_dir if preset == args.preset else None, gl)
+    scene = load_scene(root / "mesh.ply", root / "sparse_perturbed", root / "images")
+    true = {c.name: c.pose for c in read_model(root / "sparse").cameras_list()}
+    options = TextureOptions(gsd=args.gsd, **({"max_texels": args.max_texels}
+                                              if args.max_texels else {}))
+    names = [c.name for c in scene.cameras
+             if not np.allclose(c.pose.t, true[c.name].t, atol=1e-9, rtol=0)]
+    first = args.camera or names[0]
+    five = [n for n in names if n != first][:5]
+    print(f"\n== {preset} sample: {root}, {len(scene.cameras)} photos "
+          f"{scene.cameras[0].intrinsics.width}x{scene.cameras[0].intrinsics.height}, "
+          f"{scene.mesh.n_faces} triangles, options gsd={args.gsd} "
+          f"max_texels={options.max_texels:g}")
+
+    t0 = time.perf_counter()
+    texture_scene(scene, options, gl=gl)
+    full_s = time.perf_counter() - t0
+    resident = ResidentScene(scene, options, gl=gl)
+    t0 = time.perf_counter()
+    resident.texture()
+    resident_full_s = time.perf_counter() - t0
+    print(f"full run (texture_scene): {full_s:.2f} s; ResidentScene.texture(): "
+          f"{resident_full_s:.2f} s; held {resident.memory_bytes() / 1e6:.0f} MB")
+
+    for label, moved in (("1 changed pose", [first]), ("5 changed poses", five)):
+        resident.update_poses({n: true[n] for n in moved})
+        t0 = time.perf_counter()
+        res = resident.retexture()
+        re_s = time.perf_counter() - t0
+        info = res.report["resident"]
+        t0 = time.perf_counter()
+        ref = texture_scene(resident.scene, options, gl=gl)
+        ref_s = time.perf_counter() - t0
+        frac, worst = agreement(res.model, ref.model)
+        print(f"{label} ({', '.join(moved)}): retexture {re_s:.2f} s = "
+              f"{100 * re_s / full_s:.1f} % of the full run ({full_s:.2f} s; full run with "
+              f"these poses now {ref_s:.2f} s, {100 * re_s / ref_s:.1f} %)")
+        print(f"  stages: {res.report['timings_s']}")
+        print(f"  re-textured {len(info['rects_retextured'])}/{len(res.report['rects'])} "
+              f"rectangles, {info['texels_retextured']}/{info['texels_total']} texels: "
+              f"{info['why_retextured']}")
+        print(f"  partly re-textured (triangles whose inputs changed): "
+              f"{info['rects_retextured_partly']}; hole filling redone over the whole "
+              f"rectangle: {info['rects_refilled_whole']}; reused: {info['rects_reused']}")
+        print(f"  vs full run: {100 * frac:.4f} % of texels within 2 levels, "
+              f"largest difference {worst}")
+    resident.close()
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--preset", choices=("default", "small", "both"), default="both")
+    ap.add_argument("--sample-dir", help="use (or generate) the sample here")
+    ap.add_argument("--camera", help="the photo moved first (default: the first perturbed)")
+    ap.add_argument("--gsd", type=float, default=None, help="fixed GSD (m/texel)")
+    ap.add_argument("--max-texels", type=float, default=None)
+    args = ap.parse_args(argv)
+    gl = get_context()
+    for preset in (("default", "small") if args.preset == "both" else (args.preset,)):
+        bench(preset, args, gl)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
