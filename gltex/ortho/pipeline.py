@@ -1,0 +1,177 @@
+"""``make_orthophoto``: grid, DSM, depth buffers and colouring in one call.
+
+The surface comes from a mesh (orthographic GPU render; occlusions tested against the
+mesh) or from a point cloud (binning; occlusions tested against a 2.5D mesh of the cloud's
+own DSM, see gltex.ortho.dsm.occlusion_mesh). The target is a façade of the mesh
+(gltex.facades.segment_facades id: the DSM holds that façade's triangles only, so what
+stands in front of it hides it in the photos and is marked, not painted onto it), a plane
+(a, b, c, d) or the horizontal (nadir); in plane and nadir mode the surface nearest to the
+viewer wins, as in any true orthophoto.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+from gltex.camera import Camera
+from gltex.errors import InputError
+from gltex.mesh import Mesh
+from gltex.ortho.dsm import DSM, dsm_from_mesh, dsm_from_points, occlusion_mesh
+from gltex.ortho.orthophoto import Orthophoto, OrthoOptions, PhotoSource, colour_dsm
+from gltex.ortho.plane import OrthoGrid, facade_grid, nadir_grid, plane_grid
+from gltex.progress import ProgressFn, silent
+
+
+@dataclass(frozen=True)
+class OrthoTarget:
+    """What to project onto: kind "nadir", "plane" (abcd = a, b, c, d) or "facade"
+    (facade_id into segment_facades of the mesh); gsd metres per cell."""
+
+    kind: str = "nadir"
+    gsd: float = 0.05
+    abcd: tuple | None = None
+    facade_id: int | None = None
+    facade_margin: float = 0.0
+    points_slab: float | None = None   # façade from points: |h| <= this (m) is the façade
+    fill_cells: int = 2                # DSM from points: gaps filled up to this width
+
+
+@dataclass(eq=False)
+class OrthoResult:
+    """grid, dsm and orthophoto; facade the gltex.facades.Facade (façade mode) and
+    facade_faces its mesh faces; cameras: the photos used; timings in seconds."""
+
+    grid: OrthoGrid
+    dsm: DSM
+    ortho: Orthophoto
+    cameras: list
+    origin: np.ndarray
+    facade: object = None
+    facade_faces: np.ndarray | None = None
+    timings: dict = field(default_factory=dict)
+
+
+def select_cameras(cameras: Sequence[Camera], names: Sequence[str] | None) -> list[Camera]:
+    """The cameras whose photo names are in ``names`` (all when None); unknown names are
+    an InputError listing them."""
+    if not names:
+        return list(cameras)
+    known = {c.name: c for c in cameras}
+    missing = [n for n in names if n not in known]
+    if missing:
+        raise InputError(f"--photos names photos that are not in the COLMAP model: "
+                         f"{', '.join(missing)}")
+    wanted = set(names)
+    return [c for c in cameras if c.name in wanted]
+
+
+def segment(mesh: Mesh):
+    from gltex.facades import segment_facades
+
+    v = mesh.vertices
+    diag = float(np.linalg.norm(v.max(0) - v.min(0)))
+    return segment_facades(mesh, dist_tol=1e-3 * diag)
+
+
+def make_grid(target: OrthoTarget, mesh: Mesh | None, points: np.ndarray | None, seg=None):
+    """(grid, facade or None) of ``target`` over the mesh or the cloud."""
+    geometry = mesh.vertices if mesh is not None else points
+    if target.kind == "nadir":
+        return nadir_grid(geometry, target.gsd), None
+    if target.kind == "plane":
+        return plane_grid(target.abcd, geometry, target.gsd), None
+    if target.kind == "facade":
+        if mesh is None or seg is None:
+            raise InputError("--facade needs --mesh (façades are planar groups of the "
+                             "mesh's triangles)")
+        n = len(seg.facades)
+        if target.facade_id is None or not 0 <= target.facade_id < n:
+            raise InputError(f"--facade {target.facade_id}: the mesh has façades 0..{n - 1}")
+        fac = seg.facades[target.facade_id]
+        return facade_grid(fac, target.gsd, target.facade_margin), fac
+    raise InputError(f"unknown orthophoto target {target.kind!r}")
+
+
+def make_orthophoto(cameras: Sequence[Camera], image_dir, target: OrthoTarget, *,
+                    mesh: Mesh | None = None, points: np.ndarray | None = None,
+                    images: dict | None = None, gl=None,
+                    options: OrthoOptions = OrthoOptions(),
+                    progress: ProgressFn = silent) -> OrthoResult:
+    """The true orthophoto of ``target`` from ``cameras`` (photos in ``image_dir``, or
+    given decoded in ``images``: name -> (H, W, 3) uint8 RGB). Give ``mesh`` or ``points``
+    (n, 3) absolute world; with both, the DSM comes from the points and the occlusions
+    from the mesh."""
+    from gltex.gl import get_context
+    from gltex.io.photos import load_photo
+    from gltex.visibility import LabelDepthRenderer
+
+    if mesh is None and points is None:
+        raise InputError("give a mesh or a point cloud")
+    if not cameras:
+        raise InputError("no photos to colour the orthophoto from")
+    gl = gl or get_context()
+    timings: dict[str, float] = {}
+    t0 = time.perf_counter()
+    seg = segment(mesh) if target.kind == "facade" else None
+    grid, fac = make_grid(target, mesh, points, seg)
+    origin = (mesh.default_origin() if mesh is not None
+              else np.round(0.5 * (points.min(0) + points.max(0))))
+    facade_faces = None
+    if points is not None:
+        h_range = None
+        if fac is not None:
+            slab = target.points_slab if target.points_slab is not None else max(0.05,
+                                                                                   2 * grid.gsd)
+            h_range = (-slab, slab)
+        dsm = dsm_from_points(grid, points, fill_cells=target.fill_cells, h_range=h_range)
+        face_normals = None
+    else:
+        if fac is not None:
+            facade_faces = np.asarray(fac.face_indices, np.int64)
+            dsm = dsm_from_mesh(gl, grid, mesh.vertices, mesh.faces[facade_faces], origin,
+                                face_ids=facade_faces)
+        else:
+            dsm = dsm_from_mesh(gl, grid, mesh.vertices, mesh.faces, origin)
+        face_normals = mesh.face_normals
+    if fac is not None and mesh is not None:
+        facade_faces = np.asarray(fac.face_indices, np.int64)
+    if not dsm.valid.any():
+        raise InputError("the DSM is empty: no surface falls inside the orthophoto's extent")
+    normals = dsm.normals(face_normals)
+    timings["dsm_s"] = time.perf_counter() - t0
+    progress("dsm", 1, 1)
+
+    # occluders for the depth buffers
+    t0 = time.perf_counter()
+    if mesh is not None:
+        occ_v, occ_f = mesh.vertices, mesh.faces
+    else:
+        full = dsm if fac is None else dsm_from_points(grid, points, fill_cells=0)
+        occ_v, occ_f = occlusion_mesh(full)
+    photos = []
+    all_index = {c.name: i for i, c in enumerate(cameras)}
+    t_load = 0.0
+    with LabelDepthRenderer(gl, occ_v, occ_f, origin) as renderer:
+        for k, cam in enumerate(cameras):
+            t1 = time.perf_counter()
+            if images is not None and cam.name in images:
+                img = images[cam.name]
+            else:
+                if image_dir is None:
+                    raise InputError(f"no image folder given for photo {cam.name}")
+                img = load_photo(Path(image_dir) / cam.name, expected_size=cam.intrinsics.size)
+            t_load += time.perf_counter() - t1
+            depth = renderer.render(cam, with_depth=True, with_labels=False).depth
+            photos.append(PhotoSource.build(all_index[cam.name], cam, img, depth))
+            progress("photos and depth buffers", k + 1, len(cameras))
+    timings["photos_load_s"] = t_load
+    timings["depth_buffers_s"] = time.perf_counter() - t0 - t_load
+    ortho = colour_dsm(dsm, photos, origin, normals=normals, n_photos=len(cameras),
+                       options=options, progress=progress)
+    timings.update(ortho.timings)
+    return OrthoResult(grid, dsm, ortho, list(cameras), origin, fac, facade_faces, timings)

@@ -1,0 +1,97 @@
+"""Benchmark ``gltex ortho``: a 4000 x 4000-cell true orthophoto from 20 photos.
+
+Scene: the default sample preset with 20 photos of 1600 x 1200 (generated once and cached
+under /tmp/gltex_bench_ortho_sample). Target: the nadir orthophoto of the whole scene with
+the GSD chosen so the grid's longer side has --cells cells, or --facade NAME of the
+building at --gsd. Prints the grid, the stage timings and the total (the issue's line:
+under 60 s on the 2-core CI machine), plus the counts of coloured / marked cells.
+
+    python tools/bench_ortho.py [--cells 4000] [--photos 20] [--facade main_south --gsd 0.005]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cells", type=int, default=4000, help="cells along the longer side")
+    ap.add_argument("--photos", type=int, default=20)
+    ap.add_argument("--cache", type=Path, default=Path("/tmp/gltex_bench_ortho_sample"))
+    ap.add_argument("--facade", default=None, help="a façade name of the sample instead")
+    ap.add_argument("--gsd", type=float, default=None, help="GSD for --facade (m)")
+    ap.add_argument("--write", action="store_true", help="also write the output files")
+    ap.add_argument("--max-photos", type=int, default=None,
+                    help="photos sampled per tile (OrthoOptions.max_photos)")
+    args = ap.parse_args(argv)
+
+    from gltex.gl import get_context
+    from gltex.ortho.orthophoto import OrthoOptions
+    from gltex.ortho.pipeline import OrthoTarget, make_orthophoto, segment
+    from gltex.sample import generate_sample, load_sample
+
+    gl = get_context()
+    root = args.cache / f"default_{args.photos}"
+    t0 = time.perf_counter()
+    if (root / "scene.json").is_file():
+        sample = load_sample(root)
+        how = "cached"
+    else:
+        sample = generate_sample(root, n_photos=args.photos, gl=gl)
+        how = "generated"
+    print(f"sample: {root} ({how} in {time.perf_counter() - t0:.1f} s), "
+          f"{len(sample.cameras)} photos {sample.cameras[0].intrinsics.size}; {gl.renderer}")
+    mesh = sample.mesh
+    if args.facade:
+        seg = segment(mesh)
+        fid = next(f.facade_id for f in seg.facades
+                   if sample.facades[np.bincount(sample.face_facade[f.face_indices]).argmax()]
+                   .name == args.facade)
+        target = OrthoTarget("facade", args.gsd or 0.005, facade_id=fid)
+    else:
+        v = mesh.vertices
+        extent = float((v[:, :2].max(0) - v[:, :2].min(0)).max())
+        target = OrthoTarget("nadir", extent / (args.cells - 1))
+    options = OrthoOptions() if args.max_photos is None else OrthoOptions(
+        max_photos=args.max_photos)
+    t0, c0 = time.perf_counter(), time.process_time()
+    result = make_orthophoto(sample.cameras, sample.root / "images", target, mesh=mesh, gl=gl,
+                             options=options)
+    total = time.perf_counter() - t0
+    timings = dict(result.timings)
+    cpu = time.process_time() - c0
+    if args.write:
+        from gltex.ortho.output import write_products
+
+        t1 = time.perf_counter()
+        with tempfile.TemporaryDirectory() as tmp:
+            write_products(result, tmp, mesh=mesh, crs="EPSG:2154")
+        timings["write_s"] = time.perf_counter() - t1
+        total = time.perf_counter() - t0
+        cpu = time.process_time() - c0
+    g = result.grid
+    print(f"grid: {g.width} x {g.height} = {g.width * g.height / 1e6:.1f} M cells at "
+          f"{g.gsd * 100:.2f} cm ({target.kind}); {len(result.cameras)} photos")
+    print("counts: " + ", ".join(f"{k} {v}" for k, v in result.ortho.counts().items()))
+    print("stages: " + ", ".join(f"{k} {v:.2f}" for k, v in timings.items()))
+    try:
+        load = os.getloadavg()[0]
+    except OSError:
+        load = float("nan")
+    print(f"total: {total:.1f} s wall, {cpu:.1f} s CPU of this process "
+          f"(load average {load:.1f} on {os.cpu_count()} cores: a busy machine stretches "
+          f"the wall time)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
