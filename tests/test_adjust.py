@@ -39,6 +39,30 @@ def sample(tmp_path_factory, gl):
 
 
 @pytest.fixture(scope="module")
+def coarse(tmp_path_factory, gl):
+    """The small preset (14 photos of 640 x 480, 600 tie points): quicker, for the tests
+    that do not need the accuracy targets' resolution."""
+    root = tmp_path_factory.mktemp("adjust-coarse") / "sample"
+    generate_sample(root, small=True, n_photos=14, gl=gl)
+    return root
+
+
+def _truth(root):
+    model = read_model(root / "sparse")
+    return {im.name: model.camera_of(im.image_id) for im in model.images.values()}
+
+
+@pytest.fixture(scope="module")
+def coarse_truth(coarse):
+    return _truth(coarse)
+
+
+@pytest.fixture(scope="module")
+def coarse_control(coarse):
+    return read_gcps(coarse / "gcp.json"), read_lines(coarse / "lines.json")
+
+
+@pytest.fixture(scope="module")
 def truth(sample):
     model = read_model(sample / "sparse")
     return {im.name: model.camera_of(im.image_id) for im in model.images.values()}
@@ -123,14 +147,15 @@ def test_line_residual_is_the_pixel_distance_to_the_projected_edge():
 
 
 @pytest.mark.parametrize("self_calibrate, gauge", [(False, False), (True, True)])
-def test_analytic_jacobian_matches_finite_differences(sample, control, self_calibrate, gauge):
+def test_analytic_jacobian_matches_finite_differences(coarse, coarse_control, self_calibrate,
+                                                     gauge):
     from scipy.optimize._numdiff import approx_derivative
 
     from gltex.adjust.jacobians import analytic_jacobian
     from gltex.io.control import read_gps
 
-    problem = build_problem(read_model(sample / "sparse_perturbed"), *control,
-                            read_gps(sample / "gps.json"))
+    problem = build_problem(read_model(coarse / "sparse_perturbed"), *coarse_control,
+                            read_gps(coarse / "gps.json"))
     problem = problem.subset(np.arange(5))       # 5 photos keep the dense check small
     layout = ParameterLayout(problem, self_calibrate)
     model = ResidualModel(problem, layout, Sigmas(0.5, 0.7), gauge=gauge)
@@ -262,11 +287,10 @@ def test_control_lines_alone_fix_the_datum(sample, control, truth):
     assert ctr.max() <= 0.05 and np.median(rot) <= 0.05
 
 
-def test_gross_error_is_flagged_and_does_not_move_the_solution(sample, control,
-                                                               run_gcp_lines):
-    clean_problem, clean = run_gcp_lines
-    model = read_model(sample / "sparse_perturbed")
-    problem = build_problem(model, *control)
+def test_gross_error_is_flagged_and_does_not_move_the_solution(coarse, coarse_control):
+    model = read_model(coarse / "sparse_perturbed")
+    clean = adjust(build_problem(model, *coarse_control), OPTIONS)
+    problem = build_problem(model, *coarse_control)
     track = np.bincount(problem.tie_point)
     k = int(np.flatnonzero(track[problem.tie_point] >= 4)[0])   # a point seen >= 4 times
     problem.tie_xy[k] += [50.0, 0.0]
@@ -286,32 +310,32 @@ def test_gross_error_is_flagged_and_does_not_move_the_solution(sample, control,
     assert moved.max() < 2e-3 and turned.max() < 0.01
 
 
-def test_without_control_the_gauge_is_fixed_and_the_shape_recovered(sample, truth):
+def test_without_control_the_gauge_is_fixed_and_the_shape_recovered(coarse, coarse_truth):
     from gltex.adjust.frames import similarity_transform
 
-    model = read_model(sample / "sparse_perturbed")
+    model = read_model(coarse / "sparse_perturbed")
     problem = build_problem(model)
     res = adjust(problem, OPTIONS)
     assert res.datum.startswith("inner constraints")
     before = np.array([c.center for c in problem.photos])
     after = np.array([c.center for c in res.cameras])
     assert np.allclose(after.mean(0), before.mean(0), atol=1e-6)   # centroid kept
-    true_c = np.array([truth[c.name].center for c in res.cameras])
+    true_c = np.array([coarse_truth[c.name].center for c in res.cameras])
     sim = similarity_transform(after, true_c)
     assert sim.rms < 0.05          # up to a similarity, the block has the true shape
     assert 0.9 < res.sigma0 < 1.1
 
 
-def test_self_calibration_recovers_a_wrong_focal_length(sample, control, truth):
+def test_self_calibration_recovers_a_wrong_focal_length(coarse, coarse_control, coarse_truth):
     from gltex.io.colmap import ColmapCamera
 
-    model = read_model(sample / "sparse_perturbed")
+    model = read_model(coarse / "sparse_perturbed")
     true_f = {cid: c.intrinsics.fx for cid, c in model.cameras.items()}
     for cid, cam in list(model.cameras.items()):
         intr = cam.intrinsics
         model.cameras[cid] = ColmapCamera(cid, cam.model, intr.replace(fx=intr.fx * 1.02,
                                                                        fy=intr.fy * 1.02))
-    problem = build_problem(model, *control)
+    problem = build_problem(model, *coarse_control)
     res = adjust(problem, AdjustOptions(tie_sigma_px=TIE_SIGMA, gcp_sigma_px=0.5,
                                         self_calibrate=True))
     cam_ids = sorted({im.camera_id for im in model.images.values()})
@@ -321,19 +345,19 @@ def test_self_calibration_recovers_a_wrong_focal_length(sample, control, truth):
     # the 2 % focal error is absorbed: residuals back at the injected noise, poses recovered
     assert res.rms["tie"] == pytest.approx(TIE_SIGMA, rel=0.2)
     assert 0.9 < res.sigma0 < 1.1
-    rot, ctr = pose_errors(res.cameras, truth)
+    rot, ctr = pose_errors(res.cameras, coarse_truth)
     assert np.median(ctr) < 0.02 and ctr.max() < 0.06
 
 
-def test_gps_priors_alone_put_the_centroid_on_the_gps_mean(sample, truth):
+def test_gps_priors_alone_put_the_centroid_on_the_gps_mean(coarse, coarse_truth):
     """With equal GPS sigmas and nothing else tying the block to the world, a common shift
     of everything leaves the tie residuals unchanged, so at the optimum the GPS residuals
     sum to zero: the mean adjusted centre is the mean GPS position."""
     from gltex.adjust.frames import similarity_transform
     from gltex.io.control import read_gps
 
-    gps = read_gps(sample / "gps.json")
-    problem = build_problem(read_model(sample / "sparse_perturbed"), gps=gps)
+    gps = read_gps(coarse / "gps.json")
+    problem = build_problem(read_model(coarse / "sparse_perturbed"), gps=gps)
     res = adjust(problem, OPTIONS)
     assert res.datum == "GPS"
     centres = np.array([c.center for c in res.cameras])
@@ -341,5 +365,5 @@ def test_gps_priors_alone_put_the_centroid_on_the_gps_mean(sample, truth):
     # to the solver's tolerance: the mean's own std is 3 m / sqrt(14) = 0.8 m, and a 5 cm
     # shift changes the cost by ~2e-3, below the stopping tolerance
     assert np.allclose(centres.mean(0), measured.mean(0), atol=0.05)
-    true_c = np.array([truth[c.name].center for c in res.cameras])
+    true_c = np.array([coarse_truth[c.name].center for c in res.cameras])
     assert similarity_transform(centres, true_c).rms < 0.05   # the shape is the ties'

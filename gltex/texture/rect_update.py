@@ -32,6 +32,7 @@ from gltex.texture.holes import FillStats, fill_rect
 MAX_APPROX_STEPS = 2
 PARTIAL_MAX_FRACTION = 0.5   # more dirty texel area than this: resample the whole rectangle
 WINDOW_MARGIN = 16           # texels around the resampled triangles where filling is redone
+WINDOW_TILE = 384            # tile side for splitting sparse clusters of dirty triangles
 
 
 @dataclass
@@ -74,6 +75,96 @@ def make_state(static, texel, candidates, primary, versions, gains, p, stats, ra
                      gains[list(photos)].copy() if photos else np.zeros((0, 3)),
                      p.page, p.x, p.y, stats, raw_color, raw_info, pixels,
                      unseen.astype(np.int64), approx_steps)
+
+
+INPAINT_RADIUS = 3       # as holes.fill_rect
+_INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may interact
+
+
+def _nearest_fill_fast(rgba: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """holes.nearest_fill of ``rgba``'s RGB (h, w, 4 contiguous): the same labels, the
+    colours gathered as 32-bit texels and only where not ``valid``; returns (h, w, 3)."""
+    h, w = valid.shape
+    out = rgba.copy()
+    if not (valid.all() or not valid.any()):
+        invalid = ~valid
+        _, lab = cv2.distanceTransformWithLabels(invalid.astype(np.uint8), cv2.DIST_L2, 3,
+                                                 labelType=cv2.DIST_LABEL_PIXEL)
+        src = np.flatnonzero(valid)  # row-major, matching the label numbering
+        q = np.flatnonzero(invalid)
+        flat = out.view(np.uint32).reshape(-1)
+        flat[q] = flat[src[lab.reshape(-1)[q].astype(np.int64) - 1]]
+    return out[..., :3]
+
+
+def _inpaint_crops(rgb: np.ndarray, fill: np.ndarray, stats: np.ndarray,
+                   small: np.ndarray) -> np.ndarray:
+    """cv2.inpaint (Telea, holes.fill_rect's radius) of ``fill``, run on crops around
+    clusters of the small holes (holes closer than the inpainting's reach share a
+    crop, each crop has that reach as margin) instead of the whole rectangle."""
+    h, w = fill.shape
+    r = _INPAINT_REACH
+    ids = np.flatnonzero(small)
+    x0 = stats[ids, cv2.CC_STAT_LEFT]
+    y0 = stats[ids, cv2.CC_STAT_TOP]
+    x1 = x0 + stats[ids, cv2.CC_STAT_WIDTH]
+    y1 = y0 + stats[ids, cv2.CC_STAT_HEIGHT]
+    texel = np.stack([np.stack([x0, y0], 1), np.stack([x1 - 2, y1 - 2], 1),
+                      np.stack([x0, y1 - 2], 1)], 1).astype(np.float64)
+    clusters = dirty_windows(texel, np.ones(len(ids), bool), w, h, gap=2 * r, tile=0)
+    out = rgb.copy()
+    for (cx0, cy0, cx1, cy1), _ in clusters:
+        bx0, by0 = max(0, cx0 - r), max(0, cy0 - r)
+        bx1, by1 = min(w, cx1 + r), min(h, cy1 + r)
+        sl = np.s_[by0:by1, bx0:bx1]
+        m = fill[sl]
+        crop = cv2.inpaint(np.ascontiguousarray(rgb[sl]), m.astype(np.uint8),
+                           INPAINT_RADIUS, cv2.INPAINT_TELEA)
+        out[sl][m] = crop[m]
+    return out
+
+
+def fill_rect_fast(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
+                   unseen_rgb=(255, 0, 255), pad: int = 2, *, check: bool = False
+                   ) -> FillStats:
+    """holes.fill_rect, the same texels, faster on large rectangles: the nearest-colour
+    copy only where texels are not seen, inpainting on crops around the small holes.
+    ``color`` must be a contiguous (h, w, 4) array. ``check``: also run fill_rect and
+    assert equality (tests)."""
+    if check:
+        ref = color.copy()
+        ref_stats = fill_rect(ref, info, max_hole_texels, unseen_rgb, pad=pad)
+    inside = info[..., 2] > 127
+    seen = inside & (color[..., 3] > 0)
+    holes = inside & ~seen
+    n_inside, n_seen = int(inside.sum()), int(seen.sum())
+    if n_seen == 0:
+        color[..., :3] = unseen_rgb
+        color[..., 3] = 0
+        stats = FillStats(n_inside, 0, 0, n_inside)
+    else:
+        rgb = _nearest_fill_fast(np.ascontiguousarray(color), seen)
+        fill = np.zeros_like(holes)
+        if holes.any():
+            n, lab, cstats, _ = cv2.connectedComponentsWithStats(holes.astype(np.uint8), 8)
+            small = np.zeros(n, bool)
+            small[1:] = cstats[1:, cv2.CC_STAT_AREA] <= max_hole_texels
+            fill = small[lab] & holes
+            if fill.any():
+                rgb = _inpaint_crops(rgb, fill, cstats, small)
+        rgb = np.ascontiguousarray(rgb)
+        large = holes & ~fill
+        rgb[large] = unseen_rgb
+        band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),
+                          iterations=pad).astype(bool) & ~inside
+        color[..., :3] = rgb
+        color[fill | band, 3] = 255
+        color[large, 3] = 0
+        stats = FillStats(n_inside, n_seen, int(fill.sum()), int(large.sum()))
+    if check:
+        np.testing.assert_array_equal(color, ref)
+        assert stats == ref_stats, (stats, ref_stats)
+    return stats
 
 
 def scale_lut(scale: np.ndarray) -> np.ndarray:
@@ -171,16 +262,92 @@ def dirty_window(texel: np.ndarray, dirty: np.ndarray, width: int, height: int
     return max(0, x0), max(0, y0), min(width, x1), min(height, y1)
 
 
-def composite(old: RectState, scale: np.ndarray, window, color: np.ndarray,
-              info: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def dirty_windows(texel: np.ndarray, dirty: np.ndarray, width: int, height: int,
+                  gap: int = 2 * WINDOW_MARGIN, tile: int = WINDOW_TILE
+                  ) -> list[tuple[tuple[int, int, int, int], np.ndarray]]:
+    """The dirty triangles in clusters: [(window, triangle indices)], windows as
+    ``dirty_window`` gives for each cluster's triangles; clusters are merged until no
+    two windows come closer than ``gap`` texels (so the windows are disjoint and the
+    per-window work areas of ``refill_window`` stay few). A cluster whose window is
+    more than twice its triangles' boxes is split into tiles of ``tile`` texels (by
+    triangle centroid; 0: never), whose windows may overlap."""
+    idx = np.flatnonzero(dirty)
+    if idx.size == 0:
+        return []
+    t = texel[idx]
+    lo = np.floor(t.min(axis=1)).astype(np.int64) - 1
+    hi = np.ceil(t.max(axis=1)).astype(np.int64) + 2
+    lo = np.maximum(lo, 0)
+    hi = np.minimum(hi, np.array([width, height]))
+    boxes = [[int(lo[k, 0]), int(lo[k, 1]), int(hi[k, 0]), int(hi[k, 1]), [int(i)]]
+             for k, i in enumerate(idx)]
+    merged = True
+    while merged and len(boxes) > 1:
+        merged = False
+        b = np.array([bx[:4] for bx in boxes], np.int64)
+        out, used = [], np.zeros(len(boxes), bool)
+        for k in range(len(boxes)):
+            if used[k]:
+                continue
+            cur = boxes[k]
+            used[k] = True
+            grow = True
+            while grow:
+                grow = False
+                near = (~used & (b[:, 0] < cur[2] + gap) & (b[:, 2] + gap > cur[0])
+                        & (b[:, 1] < cur[3] + gap) & (b[:, 3] + gap > cur[1]))
+                for j in np.flatnonzero(near):
+                    used[j] = True
+                    o = boxes[j]
+                    cur = [min(cur[0], o[0]), min(cur[1], o[1]), max(cur[2], o[2]),
+                           max(cur[3], o[3]), cur[4] + o[4]]
+                    grow = merged = True
+            out.append(cur)
+        boxes = out
+    out = []
+    for x0, y0, x1, y1, tris in boxes:
+        tris = np.array(sorted(tris), np.int64)
+        pos = np.searchsorted(idx, tris)
+        box_area = ((hi[pos] - lo[pos]).prod(axis=1)).sum()
+        if tile and len(tris) > 1 and (x1 - x0) * (y1 - y0) > 2 * box_area:
+            # a sparse cluster (a diagonal band, a ring): tiles of its triangles (by
+            # centroid), each with its own window; windows may overlap then
+            c = t[pos].mean(axis=1) // tile
+            keys = c[:, 0] * (1 << 20) + c[:, 1]
+            for key in np.unique(keys):
+                sel = keys == key
+                lo_k, hi_k = lo[pos[sel]].min(axis=0), hi[pos[sel]].max(axis=0)
+                out.append(((int(lo_k[0]), int(lo_k[1]), int(hi_k[0]), int(hi_k[1])),
+                            tris[sel]))
+        else:
+            out.append(((x0, y0, x1, y1), tris))
+    return out
+
+
+def _windows(window) -> list:
+    """One window (x0, y0, x1, y1) or a list of them, as a list."""
+    if len(window) == 4 and np.isscalar(window[0]):
+        return [tuple(int(v) for v in window)]
+    return [tuple(int(v) for v in w) for w in window]
+
+
+def composite(old: RectState, scale: np.ndarray, window, color, info
+              ) -> tuple[np.ndarray, np.ndarray]:
     """The new raw output: the old one (RGB scaled) with the texels that the resampled
-    triangles cover (``color``/``info`` of ``window``) replaced."""
-    raw_color = scaled(old.raw_color, scale).copy()
+    triangles cover (``color``/``info`` of ``window``) replaced. ``window``, ``color``
+    and ``info`` may also be lists (one per window)."""
+    if isinstance(color, np.ndarray):
+        windows, colors, infos = [window], [color], [info]
+    else:
+        windows, colors, infos = list(window), list(color), list(info)
+    raw_color = scaled(old.raw_color, scale)
+    if raw_color is old.raw_color:
+        raw_color = raw_color.copy()
     raw_info = old.raw_info.copy()
-    x0, y0, x1, y1 = window
-    cover = info[..., 2] > 127
-    raw_color[y0:y1, x0:x1][cover] = color[cover]
-    raw_info[y0:y1, x0:x1][cover] = info[cover]
+    for (x0, y0, x1, y1), c, i in zip(windows, colors, infos):
+        cover = i[..., 2] > 127
+        raw_color[y0:y1, x0:x1][cover] = c[cover]
+        raw_info[y0:y1, x0:x1][cover] = i[cover]
     return raw_color, raw_info
 
 
@@ -192,37 +359,39 @@ def _counts(raw_color, raw_info, pixels) -> np.ndarray:
     return np.array([inside.sum(), seen.sum(), filled.sum(), unseen.sum()], np.int64)
 
 
-def refill_window(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
-                  raw_info: np.ndarray, window, max_hole: int, unseen_rgb, pad: int
-                  ) -> tuple[np.ndarray, FillStats] | None:
-    """Hole filling of the new raw output redone around ``window`` only; None when that
-    could differ from filling the whole rectangle (a hole reaching the margin, a texel
-    outside the triangles whose nearest seen texel may lie beyond it).
+def _far_changed(old: RectState, windows, cores, m: int) -> bool:
+    """Whether some texel outside the triangles and outside every core may take another
+    nearest seen texel than before: its old nearest seen texel is not closer to it than
+    the windows (where the seen texels changed), with a 2-texel slack for the distance
+    approximation. Texels outside the cores are > m from the windows, so only those
+    that were >= m - 1 from every seen texel need the test."""
+    h, w = old.raw_info.shape[:2]
+    inside_all = old.raw_info[..., 2] > 127
+    outside_all = ~inside_all
+    if not outside_all.any():
+        return False
+    seen_old = inside_all & (old.raw_color[..., 3] > 0)
+    dist = cv2.distanceTransform((~seen_old).astype(np.uint8), cv2.DIST_L2, 3)
+    far = outside_all & (dist >= m - 1)
+    for cx0, cy0, cx1, cy1 in cores:
+        far[cy0:cy1, cx0:cx1] = False
+    if not far.any():
+        return False
+    changed = np.ones((h, w), np.uint8)
+    for x0, y0, x1, y1 in windows:
+        changed[y0:y1, x0:x1] = 0
+    dw = cv2.distanceTransform(changed, cv2.DIST_L2, 3)
+    return bool((dw[far] <= dist[far] + 2.0).any())
 
-    Filling reads: holes (8-connected unseen texels inside triangles) are classified by
-    area and inpainted from texels within 3 of them; texels outside the triangles take
-    the nearest seen colour. With core = window + M and work area = core + M (M =
-    WINDOW_MARGIN), the work area's fill equals the whole rectangle's on the core and on
-    every hole touching it, when no such hole reaches the work area's edge, every texel
-    outside the triangles in the core has a seen texel within M in the work area, and no
-    texel outside the triangles beyond the core was M or more from a seen texel before
-    (its nearest seen texel could have been changed by the window).
-    """
+
+def _refill_one(raw_color, raw_info, window, max_hole, unseen_rgb, pad):
+    """Filling of the work area around one window: (work slice, filled work area,
+    paste mask in it, core box) or None when it could differ from the whole fill."""
     h, w = raw_color.shape[:2]
     m = WINDOW_MARGIN
     x0, y0, x1, y1 = window
     cx0, cy0, cx1, cy1 = max(0, x0 - m), max(0, y0 - m), min(w, x1 + m), min(h, y1 + m)
     wx0, wy0, wx1, wy1 = max(0, cx0 - m), max(0, cy0 - m), min(w, cx1 + m), min(h, cy1 + m)
-    # old texels outside the triangles far from any seen texel, beyond the core
-    inside_all = old.raw_info[..., 2] > 127
-    outside_all = ~inside_all
-    if outside_all.any():
-        seen_old = inside_all & (old.raw_color[..., 3] > 0)
-        dist = cv2.distanceTransform((~seen_old).astype(np.uint8), cv2.DIST_L2, 3)
-        far = outside_all & (dist >= m - 1)
-        far[cy0:cy1, cx0:cx1] = False
-        if far.any():
-            return None
     sl = np.s_[wy0:wy1, wx0:wx1]
     color = raw_color[sl].copy()
     info = raw_info[sl]
@@ -257,15 +426,140 @@ def refill_window(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
                 return None
     elif (core & ~inside).any():
         return None
-    fill_rect(color, info, max_hole, unseen_rgb, pad=pad)
-    pixels = scaled(old.pixels, scale, old.unseen).copy()
-    region = pixels[sl]
-    before = _counts(old.raw_color[sl][paste], old.raw_info[sl][paste], region[paste])
-    region[paste] = color[paste]
-    after = _counts(raw_color[sl][paste], raw_info[sl][paste], region[paste])
+    fill_rect_fast(color, info, max_hole, unseen_rgb, pad=pad)
+    return sl, color, paste, (cx0, cy0, cx1, cy1)
+
+
+def refill_window(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
+                  raw_info: np.ndarray, window, max_hole: int, unseen_rgb, pad: int
+                  ) -> tuple[np.ndarray, FillStats] | None:
+    """Hole filling of the new raw output redone around ``window`` (one (x0, y0, x1, y1)
+    box or a list of disjoint boxes) only; None when that could differ from filling the
+    whole rectangle (a hole reaching the margin, a texel outside the triangles whose
+    nearest seen texel may lie beyond it).
+
+    Filling reads: holes (8-connected unseen texels inside triangles) are classified by
+    area and inpainted from texels within 3 of them; texels outside the triangles take
+    the nearest seen colour. With core = window + M and work area = core + M (M =
+    WINDOW_MARGIN), the work area's fill equals the whole rectangle's on the core and on
+    every hole touching it, when no such hole reaches the work area's edge, every texel
+    outside the triangles in the core has a seen texel within M in the work area, and no
+    texel outside the triangles beyond the cores may have another nearest seen texel
+    than before (its old nearest seen texel is closer to it than every window). Each
+    window is proven on its own (the new raw output holds every window's change), so
+    the work areas of several windows may overlap: where pastes overlap they agree.
+    """
+    windows = _windows(window)
+    m = WINDOW_MARGIN
+    h, w = raw_color.shape[:2]
+    done = []
+    for win in windows:
+        one = _refill_one(raw_color, raw_info, win, max_hole, unseen_rgb, pad)
+        if one is None:
+            return None
+        done.append(one)
+    if _far_changed(old, windows, [c for *_, c in done], m):
+        return None
+    pixels = scaled(old.pixels, scale, old.unseen)
+    if pixels is old.pixels:
+        pixels = pixels.copy()
+    pasted = np.zeros((h, w), bool)
+    for sl, color, paste, _ in done:
+        pasted[sl] |= paste
+    ys, xs = np.nonzero(pasted.any(axis=1))[0], np.nonzero(pasted.any(axis=0))[0]
+    bb = np.s_[ys[0]:ys[-1] + 1, xs[0]:xs[-1] + 1]
+    mask = pasted[bb]
+    before = _counts(old.raw_color[bb][mask], old.raw_info[bb][mask], pixels[bb][mask])
+    for sl, color, paste, _ in done:
+        region = pixels[sl]
+        region[paste] = color[paste]
+    after = _counts(raw_color[bb][mask], raw_info[bb][mask], pixels[bb][mask])
     s = old.stats
     total = np.array([s.inside, s.seen, s.filled, s.unseen]) - before + after
     return pixels, FillStats(*(int(v) for v in total))
+
+
+def _small_hole_clusters(fill_shape, cstats: np.ndarray, small: np.ndarray):
+    """Crops (slices) of the clusters of small holes, as ``_inpaint_crops`` makes them."""
+    h, w = fill_shape
+    r = _INPAINT_REACH
+    ids = np.flatnonzero(small)
+    if ids.size == 0:
+        return []
+    x0 = cstats[ids, cv2.CC_STAT_LEFT]
+    y0 = cstats[ids, cv2.CC_STAT_TOP]
+    x1 = x0 + cstats[ids, cv2.CC_STAT_WIDTH]
+    y1 = y0 + cstats[ids, cv2.CC_STAT_HEIGHT]
+    texel = np.stack([np.stack([x0, y0], 1), np.stack([x1 - 2, y1 - 2], 1),
+                      np.stack([x0, y1 - 2], 1)], 1).astype(np.float64)
+    out = []
+    for (cx0, cy0, cx1, cy1), _ in dirty_windows(texel, np.ones(len(ids), bool), w, h,
+                                                 gap=2 * r, tile=0):
+        out.append(np.s_[max(0, cy0 - r):min(h, cy1 + r), max(0, cx0 - r):min(w, cx1 + r)])
+    return out
+
+
+def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
+                   raw_info: np.ndarray, max_hole: int, unseen_rgb, pad: int
+                   ) -> tuple[np.ndarray, FillStats] | None:
+    """Hole filling of the new raw output (``composite``'s) with the old filled texels
+    (RGB scaled) where it gives the same: what ``fill_rect_fast`` gives for the whole
+    rectangle, without inpainting again the clusters of small holes whose inputs did
+    not change. None when the triangles' footprint changed (then fill it whole).
+
+    Exact everywhere a full fill is: the nearest-seen colour of every texel outside the
+    triangles and the hole classification (by area) come from the whole rectangle; a
+    cluster of small holes (``_inpaint_crops``' crops: holes closer than the
+    inpainting's reach share one, with that reach as margin) is inpainted again when
+    anything in its crop changed: a known texel's colour (seen, outside the
+    triangles or in a large hole, compared with the old filled texel scaled; large
+    holes always count as changed) or which texels are small holes. The other
+    clusters keep their old texels scaled, as reused rectangles do.
+    """
+    inside = raw_info[..., 2] > 127
+    if not np.array_equal(inside, old.raw_info[..., 2] > 127):
+        return None
+    seen = inside & (raw_color[..., 3] > 0)
+    n_inside, n_seen = int(inside.sum()), int(seen.sum())
+    if n_seen == 0:
+        return None
+    holes = inside & ~seen
+    fill = np.zeros_like(holes)
+    crops = []
+    if holes.any():
+        n, lab, cstats, _ = cv2.connectedComponentsWithStats(holes.astype(np.uint8), 8)
+        small = np.zeros(n, bool)
+        small[1:] = cstats[1:, cv2.CC_STAT_AREA] <= max_hole
+        fill = small[lab] & holes
+        crops = _small_hole_clusters(fill.shape, cstats, small)
+    large = holes & ~fill
+    rgb0 = _nearest_fill_fast(np.ascontiguousarray(raw_color), seen)  # (h, w, 3) view
+    pixels = scaled(old.pixels, scale, old.unseen)
+    if pixels is old.pixels:
+        pixels = pixels.copy()
+    old_pixels_alpha = old.pixels[..., 3]
+    old_small = (old.raw_info[..., 2] > 127) & ~(old.raw_color[..., 3] > 0) & (
+        old_pixels_alpha == 255)
+    differs = (rgb0 != pixels[..., :3]).any(axis=-1)
+    changed = (differs & ~fill) | (fill != old_small)
+    # texels outside the small holes: exact
+    known = differs & ~holes
+    pixels[..., :3][known] = rgb0[known]
+    pixels[..., :3][large] = unseen_rgb
+    band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),
+                      iterations=pad).astype(bool) & ~inside
+    alpha = raw_color[..., 3].copy()
+    alpha[fill | band] = 255
+    alpha[large] = 0
+    pixels[..., 3] = alpha
+    for sl in crops:
+        if not changed[sl].any():
+            continue
+        m = fill[sl]
+        crop = cv2.inpaint(np.ascontiguousarray(rgb0[sl]), m.astype(np.uint8),
+                           INPAINT_RADIUS, cv2.INPAINT_TELEA)
+        pixels[sl][m, :3] = crop[m]
+    return pixels, FillStats(n_inside, n_seen, int(fill.sum()), int(large.sum()))
 
 
 def moved(state: RectState, p) -> RectState:

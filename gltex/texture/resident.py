@@ -46,9 +46,8 @@ from gltex.texture.pipeline import (
     colour_observers, facade_index_of_faces, finish_report, layer_capacity,
     plan_layout, reference_resolution, scene_gains, segment_scene)
 from gltex.texture.facade_layout import PAD
-from gltex.texture.holes import fill_rect
-from gltex.texture.rect_update import (Decision, RectState, composite, decide, dirty_window,
-                                       make_state, moved, refill_window, scaled)
+from gltex.texture.rect_update import (Decision, RectState, composite, decide, dirty_windows,
+                                       fill_rect_fast, make_state, moved, refill_window, scaled)
 from gltex.texture.resample import PageLayout, resample_pages
 from gltex.visibility import CullingOptions, LabelDepthRenderer, Visibility, compute_visibility
 from gltex.visibility.culling import face_geometry
@@ -335,10 +334,10 @@ class ResidentScene:
             rows = self._rect_rows(row_of_face, p)
             if d.kind == "redo":
                 jobs.append((p, (0, 0, p.width, p.height), rows))
-            elif d.kind == "partial":
+            elif d.kind == "partial":  # one job per cluster of dirty triangles
                 texel = inputs[_rect_key(p)][1]
-                jobs.append((p, dirty_window(texel, d.dirty, p.width, p.height),
-                             rows[d.dirty]))
+                for window, tris in dirty_windows(texel, d.dirty, p.width, p.height):
+                    jobs.append((p, window, rows[tris]))
         timings["decide_s"] = time.perf_counter() - t0
 
         t0 = time.perf_counter()
@@ -362,25 +361,31 @@ class ResidentScene:
         t0 = time.perf_counter()
         rects: dict[tuple, RectState] = {}
         whole_fill = []
+        per_rect: dict[tuple, list] = {}  # key -> [(placement, window, color, info)]
         for (p, window, _), (color, info) in zip(jobs, fresh):
-            key = _rect_key(p)
+            per_rect.setdefault(_rect_key(p), []).append((p, window, color, info))
+        for key, parts in per_rect.items():
+            p, window, color, info = parts[0]
             d = decisions[key]
             inside = max(1, (p.width - 2 * PAD) * (p.height - 2 * PAD))
             max_hole = options.max_hole_texels or max(64, int(0.005 * inside))
             if d.kind == "redo":
                 raw_color, raw_info = np.ascontiguousarray(color).copy(), np.ascontiguousarray(info)
                 pixels, steps = np.ascontiguousarray(color), 0
-                stats = fill_rect(pixels, raw_info, max_hole, options.unseen_rgb, pad=PAD)
+                stats = fill_rect_fast(pixels, raw_info, max_hole, options.unseen_rgb, pad=PAD)
             else:
                 old = self._rects[key]
-                raw_color, raw_info = composite(old, d.scale, window, color, info)
+                windows = [q[1] for q in parts]
+                raw_color, raw_info = composite(old, d.scale, windows, [q[2] for q in parts],
+                                                [q[3] for q in parts])
                 steps = old.approx_steps + (0 if np.all(d.scale == 1.0) else 1)
-                done = refill_window(old, d.scale, raw_color, raw_info, window, max_hole,
+                done = refill_window(old, d.scale, raw_color, raw_info, windows, max_hole,
                                      options.unseen_rgb, PAD)
                 if done is None:
                     whole_fill.append(p.label)
                     pixels = raw_color.copy()
-                    stats = fill_rect(pixels, raw_info, max_hole, options.unseen_rgb, pad=PAD)
+                    stats = fill_rect_fast(pixels, raw_info, max_hole, options.unseen_rgb,
+                                           pad=PAD)
                 else:
                     pixels, stats = done
             rects[key] = make_state(*inputs[key], gains, p, stats, raw_color, raw_info,
