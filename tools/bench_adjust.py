@@ -57,7 +57,8 @@ def _aligned(cameras, truth):
                    c.name) for c in cameras]
 
 
-def bench_sample(photos: int, small: bool):
+def bench_sample(photos: int, small: bool, width: int | None = None,
+                 points: int | None = None):
     from gltex.adjust.adjuster import AdjustOptions, adjust
     from gltex.adjust.facade_runs import adjust_per_facade
     from gltex.adjust.problem import build_problem
@@ -69,7 +70,8 @@ def bench_sample(photos: int, small: bool):
 
     tmp = Path(tempfile.mkdtemp(prefix="gltex-bench-adjust-"))
     t0 = time.perf_counter()
-    generate_sample(tmp / "s", small=small, n_photos=photos, gl=get_context())
+    generate_sample(tmp / "s", small=small, n_photos=photos, gl=get_context(), width=width,
+                    height=None if width is None else width * 3 // 4, n_points=points)
     root = tmp / "s"
     print(f"sample: {photos} photos ({'small' if small else 'full'} preset), generated in "
           f"{time.perf_counter() - t0:.1f} s in {root}")
@@ -174,12 +176,16 @@ def main(argv=None) -> int:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--photos", type=int, default=14, help="sample photos (default 14)")
     ap.add_argument("--full", action="store_true", help="full sample preset (not small)")
+    ap.add_argument("--width", type=int, default=None,
+                    help="photo width in pixels (height = 3/4 of it; default: the preset's)")
+    ap.add_argument("--points", type=int, default=None,
+                    help="tie points (default: the preset's)")
     ap.add_argument("--bal-dir", type=Path, default=BAL_DIR)
     ap.add_argument("--no-sample", action="store_true")
     ap.add_argument("--no-bal", action="store_true")
     args = ap.parse_args(argv)
     if not args.no_sample:
-        bench_sample(args.photos, not args.full)
+        bench_sample(args.photos, not args.full, args.width, args.points)
     if not args.no_bal:
         bench_bal(args.bal_dir)
     return 0

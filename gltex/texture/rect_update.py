@@ -78,12 +78,15 @@ def make_state(static, texel, candidates, primary, versions, gains, p, stats, ra
 
 
 INPAINT_RADIUS = 3       # as holes.fill_rect
+RGB_MASK = np.uint32(0x00FFFFFF)  # RGB of a texel read as little-endian uint32
 _INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may interact
 
 
-def _nearest_fill_fast(rgba: np.ndarray, valid: np.ndarray) -> np.ndarray:
+def _nearest_fill_fast(rgba: np.ndarray, valid: np.ndarray, rgba_out: bool = False
+                       ) -> np.ndarray:
     """holes.nearest_fill of ``rgba``'s RGB (h, w, 4 contiguous): the same labels, the
-    colours gathered as 32-bit texels and only where not ``valid``; returns (h, w, 3)."""
+    colours gathered as 32-bit texels and only where not ``valid``; returns (h, w, 3)
+    (``rgba_out``: the (h, w, 4) array, alpha copied along)."""
     h, w = valid.shape
     out = rgba.copy()
     if not (valid.all() or not valid.any()):
@@ -94,7 +97,7 @@ def _nearest_fill_fast(rgba: np.ndarray, valid: np.ndarray) -> np.ndarray:
         q = np.flatnonzero(invalid)
         flat = out.view(np.uint32).reshape(-1)
         flat[q] = flat[src[lab.reshape(-1)[q].astype(np.int64) - 1]]
-    return out[..., :3]
+    return out if rgba_out else out[..., :3]
 
 
 def _inpaint_crops(rgb: np.ndarray, fill: np.ndarray, stats: np.ndarray,
@@ -533,30 +536,31 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
         fill = small[lab] & holes
         crops = _small_hole_clusters(fill.shape, cstats, small)
     large = holes & ~fill
-    rgb0 = _nearest_fill_fast(np.ascontiguousarray(raw_color), seen)  # (h, w, 3) view
-    pixels = scaled(old.pixels, scale, old.unseen)
-    if pixels is old.pixels:
-        pixels = pixels.copy()
-    old_pixels_alpha = old.pixels[..., 3]
+    h, w = inside.shape
+    # colours as 32-bit texels (R | G << 8 | B << 16 | A << 24)
+    rgba0 = _nearest_fill_fast(np.ascontiguousarray(raw_color), seen, rgba_out=True)
+    new32 = rgba0.view(np.uint32).reshape(h, w) & RGB_MASK
+    old_pixels = scaled(old.pixels, scale, old.unseen)
+    old32 = np.ascontiguousarray(old_pixels).view(np.uint32).reshape(h, w) & RGB_MASK
     old_small = (old.raw_info[..., 2] > 127) & ~(old.raw_color[..., 3] > 0) & (
-        old_pixels_alpha == 255)
-    differs = (rgb0 != pixels[..., :3]).any(axis=-1)
-    changed = (differs & ~fill) | (fill != old_small)
-    # texels outside the small holes: exact
-    known = differs & ~holes
-    pixels[..., :3][known] = rgb0[known]
-    pixels[..., :3][large] = unseen_rgb
+        old.pixels[..., 3] == 255)
+    changed = ((new32 != old32) & ~fill) | (fill != old_small)
+    unseen32 = np.uint32(int(unseen_rgb[0]) | int(unseen_rgb[1]) << 8
+                         | int(unseen_rgb[2]) << 16)
+    out32 = np.where(fill, old32, new32)
+    out32[large] = unseen32
     band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),
                       iterations=pad).astype(bool) & ~inside
     alpha = raw_color[..., 3].copy()
     alpha[fill | band] = 255
     alpha[large] = 0
-    pixels[..., 3] = alpha
+    out32 |= alpha.astype(np.uint32) << np.uint32(24)
+    pixels = out32.view(np.uint8).reshape(h, w, 4)
     for sl in crops:
         if not changed[sl].any():
             continue
         m = fill[sl]
-        crop = cv2.inpaint(np.ascontiguousarray(rgb0[sl]), m.astype(np.uint8),
+        crop = cv2.inpaint(np.ascontiguousarray(rgba0[sl][..., :3]), m.astype(np.uint8),
                            INPAINT_RADIUS, cv2.INPAINT_TELEA)
         pixels[sl][m, :3] = crop[m]
     return pixels, FillStats(n_inside, n_seen, int(fill.sum()), int(large.sum()))

@@ -47,7 +47,7 @@ from gltex.texture.pipeline import (
     plan_layout, reference_resolution, scene_gains, segment_scene)
 from gltex.texture.facade_layout import PAD
 from gltex.texture.rect_update import (Decision, RectState, composite, decide, dirty_windows,
-                                       fill_rect_fast, make_state, moved, refill_window, scaled)
+                                       fill_rect_fast, make_state, moved, refill_changed, scaled)
 from gltex.texture.resample import PageLayout, resample_pages
 from gltex.visibility import CullingOptions, LabelDepthRenderer, Visibility, compute_visibility
 from gltex.visibility.culling import face_geometry
@@ -379,8 +379,8 @@ class ResidentScene:
                 raw_color, raw_info = composite(old, d.scale, windows, [q[2] for q in parts],
                                                 [q[3] for q in parts])
                 steps = old.approx_steps + (0 if np.all(d.scale == 1.0) else 1)
-                done = refill_window(old, d.scale, raw_color, raw_info, windows, max_hole,
-                                     options.unseen_rgb, PAD)
+                done = refill_changed(old, d.scale, raw_color, raw_info, max_hole,
+                                      options.unseen_rgb, PAD)
                 if done is None:
                     whole_fill.append(p.label)
                     pixels = raw_color.copy()
