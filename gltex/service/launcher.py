@@ -14,6 +14,8 @@ import sys
 import time
 from pathlib import Path
 
+from gltex.service.worker import pid_alive  # noqa: F401  (re-exported for tools)
+
 FINAL = ("completed", "failed", "cancelled")
 
 
@@ -100,13 +102,4 @@ def wait_job(client, job_id: str, timeout_s: float = 300.0, poll_s: float = 0.3,
         if time.monotonic() > deadline:
             raise TimeoutError(f"job {job_id} still {job['state']} after {timeout_s} s")
         time.sleep(poll_s)
-
-
-def pid_alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
     return True

@@ -77,7 +77,8 @@ class _Heartbeat(threading.Thread):
         self._halt.set()
 
 
-def _pid_alive(pid: int) -> bool:
+def pid_alive(pid: int) -> bool:
+    """Whether a process with this id exists on this host (signal 0)."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
@@ -119,7 +120,7 @@ class Worker:
                 pid = int(d.name.rsplit(".", 1)[-1])
             except ValueError:
                 continue
-            if pid != os.getpid() and not _pid_alive(pid):
+            if pid != os.getpid() and not pid_alive(pid):
                 shutil.rmtree(d, ignore_errors=True)
 
     def _parent_gone(self) -> bool:
@@ -128,7 +129,7 @@ class Worker:
     def run(self) -> int:
         self.config.make_dirs()
         self._clean_staging()
-        self.store.prune_workers(socket.gethostname(), _pid_alive)
+        self.store.prune_workers(socket.gethostname(), pid_alive)
         renderer = self.gl().renderer
         device = str(self.egl_device if self.egl_device is not None
                      else os.environ.get("GLTEX_EGL_DEVICE", "0"))
