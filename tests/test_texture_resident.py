@@ -278,3 +278,102 @@ def test_atlas_mode_retexture_matches_full_run(runs, gl):
     assert duv <= 1e-9, duv
     np.testing.assert_array_equal(res.photo_of_face, ref.photo_of_face)
     assert res.report["resident"]["cameras_rerendered"] == [first.name]
+
+
+def _raw_rect_with_footprint(rng, h=300, w=360, pad=2):
+    """``_raw_rect`` with scattered small holes and an area outside the triangles (a
+    building's footprint on the ground) far from seen texels."""
+    color, info = _raw_rect(rng, h, w, pad)
+    yy, xx = np.mgrid[0:h, 0:w]
+    seen = color[..., 3] > 0
+    for _ in range(40):
+        cy, cx, r = rng.integers(0, h), rng.integers(0, w), rng.integers(1, 5)
+        seen &= ((yy - cy) ** 2 + (xx - cx) ** 2) > r * r
+    info[180:260, 20:120, 2] = 0          # the footprint
+    seen &= info[..., 2] > 127
+    color[..., 3] = np.where(seen, 255, 0)
+    color[~seen, :3] = 0
+    return color, info
+
+
+def test_fast_fill_equals_fill_rect():
+    from gltex.texture.holes import fill_rect
+    from gltex.texture.rect_update import fill_rect_fast
+
+    rng = np.random.default_rng(3)
+    for max_hole in (10, 100):
+        color, info = _raw_rect_with_footprint(rng)
+        a, b = color.copy(), color.copy()
+        sa = fill_rect(a, info, max_hole, (255, 0, 255), pad=2)
+        sb = fill_rect_fast(b, info, max_hole, (255, 0, 255), pad=2)
+        np.testing.assert_array_equal(a, b)
+        assert sa == sb
+
+
+def test_changed_refill_equals_filling_the_whole_rectangle():
+    """Two separate changed windows, one next to the footprint, one filling part of the
+    large hole: the refill equals filling the whole new rectangle."""
+    from types import SimpleNamespace
+
+    from gltex.texture.holes import fill_rect
+    from gltex.texture.rect_update import make_state, refill_changed
+
+    rng = np.random.default_rng(4)
+    color, info = _raw_rect_with_footprint(rng)
+    max_hole, unseen = 100, (255, 0, 255)
+    pixels = color.copy()
+    stats = fill_rect(pixels, info, max_hole, unseen, pad=2)
+    place = SimpleNamespace(page=0, x=0, y=0)
+    old = make_state((), np.zeros((0, 3, 2)), [], None, [], np.ones((1, 3)), place, stats,
+                     color, info, pixels)
+    new = color.copy()
+    for y0, y1, x0, x1 in ((150, 200, 100, 160), (110, 130, 160, 200), (20, 60, 250, 300)):
+        part = new[y0:y1, x0:x1]
+        inside = info[y0:y1, x0:x1, 2] > 127
+        part[..., :3] = np.where(inside[..., None], rng.integers(0, 255, (y1 - y0, x1 - x0, 3)),
+                                 0)
+        part[..., 3] = np.where(inside, 255, 0)
+    new[30:33, 270:273, 3] = 0  # a new small hole
+    new[30:33, 270:273, :3] = 0
+    got = refill_changed(old, np.ones(3), new, info, max_hole, unseen, 2)
+    assert got is not None
+    expected = new.copy()
+    exp_stats = fill_rect(expected, info, max_hole, unseen, pad=2)
+    np.testing.assert_array_equal(got[0], expected)
+    assert got[1] == exp_stats
+
+
+def test_dirty_windows_cluster_and_tile():
+    from gltex.texture.rect_update import dirty_windows
+
+    tri = np.array([[0, 0], [10, 0], [0, 10]], np.float64)
+    offsets = [(5, 5), (20, 5), (500, 500), (505, 520)]
+    texel = np.stack([tri + o for o in offsets] + [tri + (900, 900)])
+    dirty = np.array([True, True, True, True, False])
+    wins = dirty_windows(texel, dirty, 1000, 1000)
+    assert sorted(sorted(t.tolist()) for _, t in wins) == [[0, 1], [2, 3]]
+    for (x0, y0, x1, y1), tris in wins:  # each window holds its triangles' texels
+        t = texel[tris].reshape(-1, 2)
+        assert x0 <= t[:, 0].min() - 1 and t[:, 0].max() + 1 <= x1
+        assert y0 <= t[:, 1].min() - 1 and t[:, 1].max() + 1 <= y1
+    # a diagonal band of touching triangles: split into tiles, every triangle once
+    band = np.stack([tri * 4 + (30 * k, 30 * k) for k in range(30)])
+    wins = dirty_windows(band, np.ones(30, bool), 1000, 1000, tile=128)
+    assert len(wins) > 1
+    assert sorted(i for _, t in wins for i in t.tolist()) == list(range(30))
+    assert sum((x1 - x0) * (y1 - y0) for (x0, y0, x1, y1), _ in wins) < 0.5 * 900 ** 2
+
+
+def test_resampling_windows_are_packed_apart():
+    from gltex.texture.resident import _pack
+
+    rng = np.random.default_rng(5)
+    sizes = [tuple(int(v) for v in rng.integers(1, 1500, 2)) for _ in range(40)]
+    spots, pages = _pack(sizes, 2048)
+    for k, (pg, x, y) in enumerate(spots):
+        w, h = sizes[k]
+        assert x + w <= pages[pg][0] <= 2048 and y + h <= pages[pg][1] <= 2048
+        for j in range(k):
+            pj, xj, yj = spots[j]
+            wj, hj = sizes[j]
+            assert pj != pg or x >= xj + wj or xj >= x + w or y >= yj + hj or yj >= y + h

@@ -2,6 +2,7 @@
 
     python tools/bench_retexture.py [--preset default|small|both] [--sample-dir DIR]
                                     [--camera NAME] [--gsd M] [--max-texels N]
+                                    [--repeat N]
 
 On the sample scene (generated once and cached: default preset 24 photos 1600 x 1200 in
 /tmp/gltex-bench-sample, small preset 14 photos 640 x 480 in /tmp/gltex-bench-sample-small),
@@ -9,7 +10,8 @@ starting from the perturbed poses (sparse_perturbed/): times a full ``texture_sc
 run, then ``ResidentScene.retexture`` after moving 1 camera and then 5 more cameras to
 their true poses (sparse/), prints the seconds, the ratios to the full run, the stage
 timings, which rectangles were re-textured (and why) and how far each re-texture is from
-a full run with the same poses (texels within 2 levels).
+a full run with the same poses (texels within 2 levels). ``--repeat N`` repeats the
+timings (the box may be shared: compare full run and re-texture of the same repeat).
 """
 
 from __future__ import annotations
@@ -74,9 +76,28 @@ def bench(preset: str, args, gl) -> None:
           f"{scene.mesh.n_faces} triangles, options gsd={args.gsd} "
           f"max_texels={options.max_texels:g}")
 
+    ratios: dict[str, list[float]] = {"full": [], "1 changed pose": [], "5 changed poses": []}
+    for rep in range(args.repeat):
+        if rep:
+            print(f"-- repeat {rep + 1}/{args.repeat} (timings only)")
+        _bench_once(scene, true, options, first, five, gl, ratios, check=rep == 0)
+    if args.repeat > 1:
+        full = ratios["full"]
+        print(f"over {args.repeat} runs: full run min {min(full):.2f} s, median "
+              f"{np.median(full):.2f} s")
+        for label in ("1 changed pose", "5 changed poses"):
+            re = ratios[label]
+            per = [100 * r / f for r, f in zip(re, full)]
+            print(f"  {label}: retexture min {min(re):.2f} s = {100 * min(re) / min(full):.1f} % "
+                  f"of the fastest full run; per run {', '.join(f'{x:.1f}' for x in per)} % "
+                  f"(median {np.median(per):.1f} %)")
+
+
+def _bench_once(scene, true, options, first, five, gl, ratios, check: bool) -> None:
     t0 = time.perf_counter()
     texture_scene(scene, options, gl=gl)
     full_s = time.perf_counter() - t0
+    ratios["full"].append(full_s)
     resident = ResidentScene(scene, options, gl=gl)
     t0 = time.perf_counter()
     resident.texture()
@@ -89,7 +110,12 @@ def bench(preset: str, args, gl) -> None:
         t0 = time.perf_counter()
         res = resident.retexture()
         re_s = time.perf_counter() - t0
+        ratios[label].append(re_s)
         info = res.report["resident"]
+        if not check:
+            print(f"{label}: retexture {re_s:.2f} s = {100 * re_s / full_s:.1f} % of the "
+                  f"full run ({full_s:.2f} s)")
+            continue
         t0 = time.perf_counter()
         ref = texture_scene(resident.scene, options, gl=gl)
         ref_s = time.perf_counter() - t0
@@ -116,6 +142,9 @@ def main(argv=None) -> int:
     ap.add_argument("--camera", help="the photo moved first (default: the first perturbed)")
     ap.add_argument("--gsd", type=float, default=None, help="fixed GSD (m/texel)")
     ap.add_argument("--max-texels", type=float, default=None)
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="repeat the full run and the re-textures (from a fresh resident "
+                         "scene) this many times; the match is checked on the first")
     args = ap.parse_args(argv)
     gl = get_context()
     for preset in (("default", "small") if args.preset == "both" else (args.preset,)):

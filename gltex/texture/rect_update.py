@@ -10,9 +10,11 @@ filled texels. ``decide`` compares it with a new layout:
   common factor per channel (within the tolerance): the filled texels are scaled.
 - "partial": the same triangles at the same texel coordinates, but some triangles'
   inputs changed (candidates, anchor, a candidate photo moved, its gain moved apart
-  from the others): only those triangles are resampled, in a window around them, and
-  hole filling is redone in that window when the result provably equals filling the
-  whole rectangle (``refill_window``), else over the whole rectangle.
+  from the others): only those triangles are resampled, in windows around clusters of
+  them (``dirty_windows``), and hole filling is redone where it can change
+  (``refill_changed``: what filling the whole rectangle gives, small holes whose
+  surroundings did not change keep their texels). ``refill_window`` is the older
+  windowed variant (None when a window cannot be proven equal to a full fill).
 - "redo": anything else (size, triangles, texel coordinates): resampled whole.
 
 Texels are 8-bit: scaling rounds, so a rectangle is resampled whole after

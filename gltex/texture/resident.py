@@ -14,8 +14,13 @@ its raw resampling output, its filled texels and what they were made from
    gain factor of its photos (texels scaled); resamples only the triangles whose
    inputs changed (candidate photos, anchor photo, a moved candidate photo -- before or
    after the update, both are compared --, a gain that moved apart from the others by
-   more than ``gain_tolerance``) and redoes hole filling in a window around them; or
-   resamples it whole when its size, triangles or texel coordinates changed.
+   more than ``gain_tolerance``), in windows around clusters of them (sparse clusters
+   split into tiles) packed into a few scratch pages, and redoes hole filling where it
+   can differ from the old one (``refill_changed``: exact nearest-colour and hole
+   classification over the rectangle, small-hole clusters inpainted again only where
+   their inputs changed); or resamples it whole when its size, triangles or texel
+   coordinates changed (filled by ``fill_rect_fast``, the same texels as
+   ``fill_rect``).
 
 The result equals a full ``texture_scene`` run with the same poses up to the gain
 tolerance and 8-bit rounding of scaled texels, and float rounding at the edges of
@@ -79,6 +84,34 @@ def _rect_key(p) -> tuple:
     if hasattr(p, "facade_id"):
         return ("facade", int(p.facade_id))
     return ("chart", int(p.photo), np.asarray(p.faces).tobytes())
+
+
+_PACK_GAP = 2  # texels between packed resampling windows
+
+
+def _pack(sizes: list[tuple[int, int]], max_width: int
+          ) -> tuple[list[tuple[int, int, int]], list[tuple[int, int]]]:
+    """Shelf packing of (width, height) windows into pages at most ``max_width`` wide
+    and tall: ((page, x, y) per window, page sizes)."""
+    order = sorted(range(len(sizes)), key=lambda k: (-sizes[k][1], -sizes[k][0]))
+    spots: list = [None] * len(sizes)
+    pages: list[list[int]] = []  # [width used, height used] per page
+    page = x = y = shelf = 0
+    for k in order:
+        w, h = sizes[k]
+        if not pages:
+            pages.append([0, 0])
+        if x + w > max_width:             # next shelf
+            x, y, shelf = 0, y + shelf + _PACK_GAP, 0
+        if y + h > max_width:             # next page
+            pages.append([0, 0])
+            page, x, y, shelf = page + 1, 0, 0, 0
+        spots[k] = (page, x, y)
+        pages[page][0] = max(pages[page][0], x + w)
+        pages[page][1] = max(pages[page][1], y + h)
+        x += w + _PACK_GAP
+        shelf = max(shelf, h)
+    return spots, [(max(1, w), max(1, h)) for w, h in pages]
 
 
 class ResidentScene:
@@ -420,6 +453,11 @@ class ResidentScene:
         names = [c.name for c in self._cameras]
         by_kind = {k: [p.label for p in plan.placed if decisions[_rect_key(p)].kind == k]
                    for k in ("redo", "partial", "reuse")}
+        texels_redone = 0  # window areas (tiles may overlap), at most each rectangle's
+        for parts in per_rect.values():
+            p0 = parts[0][0]
+            texels_redone += min(p0.width * p0.height,
+                                 sum((w[2] - w[0]) * (w[3] - w[1]) for _, w, _, _ in parts))
         report["resident"] = {
             "full_run": bool(full),
             "cameras_changed": [names[i] for i in changed],
@@ -432,7 +470,8 @@ class ResidentScene:
             "rects_reused_gain_scaled": scaled_labels,
             "why_retextured": {p.label: decisions[_rect_key(p)].reason for p in plan.placed
                                if decisions[_rect_key(p)].kind != "reuse"},
-            "texels_retextured": int(sum((w[2] - w[0]) * (w[3] - w[1]) for _, w, _ in jobs)),
+            "texels_retextured": texels_redone,
+            "resample_windows": len(jobs),
             "texels_total": int(sum(p.width * p.height for p in plan.placed)),
             "reference_resolution": ref_res,
             "memory_bytes": self.memory_bytes(),
@@ -458,19 +497,24 @@ class ResidentScene:
         return static, texel, cand, primary, versions
 
     def _resample(self, plan, jobs, gains, ref_res, layers, progress):
-        """Resample each job's triangles in a page of its own (the job's window);
+        """Resample each job's triangles in a window of its own (the job's window, packed
+        with the others into a few scratch pages, apart by ``_PACK_GAP`` texels);
         returns (color, info) per job."""
         if not jobs:
             return []
         lay = plan.layout
+        sizes = [(x1 - x0, y1 - y0) for _, (x0, y0, x1, y1), _ in jobs]
+        spots, page_sizes = _pack(sizes, max(self.options.page_size,
+                                             max(w for w, _ in sizes)))
         rows_l, page_l, texel_l = [], [], []
-        for k, (p, (x0, y0, _, _), rows) in enumerate(jobs):
+        for (p, (x0, y0, _, _), rows), (pg, px, py) in zip(jobs, spots):
             rows_l.append(rows)
-            page_l.append(np.full(len(rows), k, np.int32))
-            texel_l.append(lay.texel[rows] - np.array([p.x + x0, p.y + y0], np.float64))
+            page_l.append(np.full(len(rows), pg, np.int32))
+            texel_l.append(lay.texel[rows] - np.array([p.x + x0 - px, p.y + y0 - py],
+                                                      np.float64))
         rows = np.concatenate(rows_l)
-        sub = PageLayout([(x1 - x0, y1 - y0) for _, (x0, y0, x1, y1), _ in jobs],
-                         lay.face[rows], np.concatenate(page_l), np.concatenate(texel_l),
+        sub = PageLayout(page_sizes, lay.face[rows], np.concatenate(page_l),
+                         np.concatenate(texel_l),
                          [lay.candidates[r] for r in rows.tolist()],
                          None if lay.primary is None else lay.primary[rows],
                          None if lay.group is None else lay.group[rows])
@@ -479,7 +523,8 @@ class ResidentScene:
                                self._cameras, layers, origin=self._scene.origin, gains=gains,
                                ref_res=ref_res, options=plan.resample_options,
                                progress=progress)
-        return [(pg.color, pg.info) for pg in pages]
+        return [(pages[pg].color[py:py + h, px:px + w], pages[pg].info[py:py + h, px:px + w])
+                for (pg, px, py), (w, h) in zip(spots, sizes)]
 
     # --- memory ------------------------------------------------------------------------
 
