@@ -87,20 +87,24 @@ def solve_gains(obs: ColourObservations, n_photos: int, *, iterations: int = 60,
         return gains
     n_pts = len(obs.points)
     has = np.bincount(photo, minlength=n_photos) > 0
+    # one bincount per sum for the three channels: bin 3 * index + channel (the same
+    # additions in the same order as one bincount per channel)
+    chan = np.arange(3)
+    point3 = (3 * point[:, None] + chan).ravel()
+    photo3 = (3 * photo[:, None] + chan).ravel()
+
+    def sums(index3, values, n):
+        return np.bincount(index3, weights=values.ravel(), minlength=3 * n).reshape(n, 3)
+
     a = np.zeros((n_photos, 3))
     w = np.ones((photo.size, 3))
     for it in range(iterations):
         # true colour of each point given the gains
-        num = np.stack([np.bincount(point, weights=w[:, c] * (a[photo, c] + logc[:, c]),
-                                    minlength=n_pts) for c in range(3)], 1)
-        den = np.stack([np.bincount(point, weights=w[:, c], minlength=n_pts)
-                        for c in range(3)], 1)
-        r = num / np.maximum(den, 1e-12)
+        r = sums(point3, w * (a[photo] + logc), n_pts) / np.maximum(
+            sums(point3, w, n_pts), 1e-12)
         # gains given the true colours
-        num = np.stack([np.bincount(photo, weights=w[:, c] * (r[point, c] - logc[:, c]),
-                                    minlength=n_photos) for c in range(3)], 1)
-        den = np.stack([np.bincount(photo, weights=w[:, c], minlength=n_photos)
-                        for c in range(3)], 1)
+        num = sums(photo3, w * (r[point] - logc), n_photos)
+        den = sums(photo3, w, n_photos)
         a = np.where(den > 0, num / np.maximum(den, 1e-12), 0.0)
         a[has] -= a[has].mean(axis=0)
         if it % 5 == 4:  # Huber reweighting
