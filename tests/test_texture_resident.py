@@ -231,39 +231,6 @@ def _raw_rect(rng, h=160, w=240, pad=2):
     return color, info
 
 
-def test_window_refill_equals_filling_the_whole_rectangle():
-    from types import SimpleNamespace
-
-    from gltex.texture.holes import fill_rect
-    from gltex.texture.rect_update import make_state, refill_window
-
-    rng = np.random.default_rng(1)
-    color, info = _raw_rect(rng)
-    max_hole, unseen = 100, (255, 0, 255)
-    pixels = color.copy()
-    stats = fill_rect(pixels, info, max_hole, unseen, pad=2)
-    place = SimpleNamespace(page=0, x=0, y=0)
-    old = make_state((), np.zeros((0, 3, 2)), [], None, [], np.ones((1, 3)), place, stats,
-                     color, info, pixels)
-    # the window: new colours, a new small hole, part of nothing else
-    new = color.copy()
-    window = (90, 30, 130, 70)
-    new[30:70, 90:130, :3] = rng.integers(0, 255, (40, 40, 3))
-    new[30:70, 90:130, 3] = 255
-    new[45:49, 100:104, 3] = 0
-    got = refill_window(old, np.ones(3), new, info, window, max_hole, unseen, 2)
-    assert got is not None
-    expected = new.copy()
-    exp_stats = fill_rect(expected, info, max_hole, unseen, pad=2)
-    np.testing.assert_array_equal(got[0], expected)
-    assert got[1] == exp_stats
-    # a window next to the large hole: the hole reaches beyond the margin, no shortcut
-    window = (160, 90, 200, 100)
-    new2 = color.copy()
-    new2[90:100, 160:200, 3] = 0
-    assert refill_window(old, np.ones(3), new2, info, window, max_hole, unseen, 2) is None
-
-
 def test_atlas_mode_retexture_matches_full_run(runs, gl):
     """Atlas charts are re-textured from their photo: a moved chart photo re-draws it."""
     options = TextureOptions(mode="atlas")

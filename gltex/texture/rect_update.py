@@ -13,8 +13,7 @@ filled texels. ``decide`` compares it with a new layout:
   from the others): only those triangles are resampled, in windows around clusters of
   them (``dirty_windows``), and hole filling is redone where it can change
   (``refill_changed``: what filling the whole rectangle gives, small holes whose
-  surroundings did not change keep their texels). ``refill_window`` is the older
-  windowed variant (None when a window cannot be proven equal to a full fill).
+  surroundings did not change keep their texels).
 - "redo": anything else (size, triangles, texel coordinates): resampled whole.
 
 Texels are 8-bit: scaling rounds, so a rectangle is resampled whole after
@@ -257,23 +256,13 @@ def decide(old: RectState | None, static, texel, candidates, primary, versions,
     return Decision("partial", scale=scale, dirty=dirty, reason=reason)
 
 
-def dirty_window(texel: np.ndarray, dirty: np.ndarray, width: int, height: int
-                 ) -> tuple[int, int, int, int]:
-    """(x0, y0, x1, y1) texel bounds (exclusive ends) of the dirty triangles, grown by
-    one texel, inside the rectangle."""
-    t = texel[dirty].reshape(-1, 2)
-    x0, y0 = np.floor(t.min(axis=0)).astype(int) - 1
-    x1, y1 = np.ceil(t.max(axis=0)).astype(int) + 2
-    return max(0, x0), max(0, y0), min(width, x1), min(height, y1)
-
-
 def dirty_windows(texel: np.ndarray, dirty: np.ndarray, width: int, height: int,
                   gap: int = 2 * WINDOW_MARGIN, tile: int = WINDOW_TILE
                   ) -> list[tuple[tuple[int, int, int, int], np.ndarray]]:
-    """The dirty triangles in clusters: [(window, triangle indices)], windows as
-    ``dirty_window`` gives for each cluster's triangles; clusters are merged until no
-    two windows come closer than ``gap`` texels (so the windows are disjoint and the
-    per-window work areas of ``refill_window`` stay few). A cluster whose window is
+    """The dirty triangles in clusters: [(window, triangle indices)], each window the
+    (x0, y0, x1, y1) texel bounds (exclusive ends) of its triangles grown by one texel,
+    inside the rectangle; clusters are merged until no two windows come closer than
+    ``gap`` texels (so the windows are disjoint and stay few). A cluster whose window is
     more than twice its triangles' boxes is split into tiles of ``tile`` texels (by
     triangle centroid; 0: never), whose windows may overlap."""
     idx = np.flatnonzero(dirty)
@@ -329,13 +318,6 @@ def dirty_windows(texel: np.ndarray, dirty: np.ndarray, width: int, height: int,
     return out
 
 
-def _windows(window) -> list:
-    """One window (x0, y0, x1, y1) or a list of them, as a list."""
-    if len(window) == 4 and np.isscalar(window[0]):
-        return [tuple(int(v) for v in window)]
-    return [tuple(int(v) for v in w) for w in window]
-
-
 def composite(old: RectState, scale: np.ndarray, window, color, info
               ) -> tuple[np.ndarray, np.ndarray]:
     """The new raw output: the old one (RGB scaled) with the texels that the resampled
@@ -354,134 +336,6 @@ def composite(old: RectState, scale: np.ndarray, window, color, info
         raw_color[y0:y1, x0:x1][cover] = c[cover]
         raw_info[y0:y1, x0:x1][cover] = i[cover]
     return raw_color, raw_info
-
-
-def _counts(raw_color, raw_info, pixels) -> np.ndarray:
-    inside = raw_info[..., 2] > 127
-    seen = inside & (raw_color[..., 3] > 0)
-    filled = inside & ~seen & (pixels[..., 3] == 255)
-    unseen = inside & (pixels[..., 3] == 0)
-    return np.array([inside.sum(), seen.sum(), filled.sum(), unseen.sum()], np.int64)
-
-
-def _far_changed(old: RectState, windows, cores, m: int) -> bool:
-    """Whether some texel outside the triangles and outside every core may take another
-    nearest seen texel than before: its old nearest seen texel is not closer to it than
-    the windows (where the seen texels changed), with a 2-texel slack for the distance
-    approximation. Texels outside the cores are > m from the windows, so only those
-    that were >= m - 1 from every seen texel need the test."""
-    h, w = old.raw_info.shape[:2]
-    inside_all = old.raw_info[..., 2] > 127
-    outside_all = ~inside_all
-    if not outside_all.any():
-        return False
-    seen_old = inside_all & (old.raw_color[..., 3] > 0)
-    dist = cv2.distanceTransform((~seen_old).astype(np.uint8), cv2.DIST_L2, 3)
-    far = outside_all & (dist >= m - 1)
-    for cx0, cy0, cx1, cy1 in cores:
-        far[cy0:cy1, cx0:cx1] = False
-    if not far.any():
-        return False
-    changed = np.ones((h, w), np.uint8)
-    for x0, y0, x1, y1 in windows:
-        changed[y0:y1, x0:x1] = 0
-    dw = cv2.distanceTransform(changed, cv2.DIST_L2, 3)
-    return bool((dw[far] <= dist[far] + 2.0).any())
-
-
-def _refill_one(raw_color, raw_info, window, max_hole, unseen_rgb, pad):
-    """Filling of the work area around one window: (work slice, filled work area,
-    paste mask in it, core box) or None when it could differ from the whole fill."""
-    h, w = raw_color.shape[:2]
-    m = WINDOW_MARGIN
-    x0, y0, x1, y1 = window
-    cx0, cy0, cx1, cy1 = max(0, x0 - m), max(0, y0 - m), min(w, x1 + m), min(h, y1 + m)
-    wx0, wy0, wx1, wy1 = max(0, cx0 - m), max(0, cy0 - m), min(w, cx1 + m), min(h, cy1 + m)
-    sl = np.s_[wy0:wy1, wx0:wx1]
-    color = raw_color[sl].copy()
-    info = raw_info[sl]
-    inside = info[..., 2] > 127
-    seen = inside & (color[..., 3] > 0)
-    holes = inside & ~seen
-    core = np.zeros(inside.shape, bool)
-    core[cy0 - wy0:cy1 - wy0, cx0 - wx0:cx1 - wx0] = True
-    paste = core.copy()
-    if holes.any():
-        n, lab = cv2.connectedComponents(holes.astype(np.uint8), connectivity=8)
-        touching = np.unique(lab[core & holes])
-        touching = touching[touching > 0]
-        if touching.size:
-            edge = np.zeros(inside.shape, bool)  # work-area edges inside the rectangle
-            if wx0 > 0:
-                edge[:, 0] = True
-            if wy0 > 0:
-                edge[0, :] = True
-            if wx1 < w:
-                edge[:, -1] = True
-            if wy1 < h:
-                edge[-1, :] = True
-            if np.isin(lab[edge], touching).any():
-                return None
-            paste |= np.isin(lab, touching)
-    if seen.any():
-        outside_core = core & ~inside
-        if outside_core.any():
-            d = cv2.distanceTransform((~seen).astype(np.uint8), cv2.DIST_L2, 3)
-            if d[outside_core].max() >= m - 1:
-                return None
-    elif (core & ~inside).any():
-        return None
-    fill_rect_fast(color, info, max_hole, unseen_rgb, pad=pad)
-    return sl, color, paste, (cx0, cy0, cx1, cy1)
-
-
-def refill_window(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
-                  raw_info: np.ndarray, window, max_hole: int, unseen_rgb, pad: int
-                  ) -> tuple[np.ndarray, FillStats] | None:
-    """Hole filling of the new raw output redone around ``window`` (one (x0, y0, x1, y1)
-    box or a list of disjoint boxes) only; None when that could differ from filling the
-    whole rectangle (a hole reaching the margin, a texel outside the triangles whose
-    nearest seen texel may lie beyond it).
-
-    Filling reads: holes (8-connected unseen texels inside triangles) are classified by
-    area and inpainted from texels within 3 of them; texels outside the triangles take
-    the nearest seen colour. With core = window + M and work area = core + M (M =
-    WINDOW_MARGIN), the work area's fill equals the whole rectangle's on the core and on
-    every hole touching it, when no such hole reaches the work area's edge, every texel
-    outside the triangles in the core has a seen texel within M in the work area, and no
-    texel outside the triangles beyond the cores may have another nearest seen texel
-    than before (its old nearest seen texel is closer to it than every window). Each
-    window is proven on its own (the new raw output holds every window's change), so
-    the work areas of several windows may overlap: where pastes overlap they agree.
-    """
-    windows = _windows(window)
-    m = WINDOW_MARGIN
-    h, w = raw_color.shape[:2]
-    done = []
-    for win in windows:
-        one = _refill_one(raw_color, raw_info, win, max_hole, unseen_rgb, pad)
-        if one is None:
-            return None
-        done.append(one)
-    if _far_changed(old, windows, [c for *_, c in done], m):
-        return None
-    pixels = scaled(old.pixels, scale, old.unseen)
-    if pixels is old.pixels:
-        pixels = pixels.copy()
-    pasted = np.zeros((h, w), bool)
-    for sl, color, paste, _ in done:
-        pasted[sl] |= paste
-    ys, xs = np.nonzero(pasted.any(axis=1))[0], np.nonzero(pasted.any(axis=0))[0]
-    bb = np.s_[ys[0]:ys[-1] + 1, xs[0]:xs[-1] + 1]
-    mask = pasted[bb]
-    before = _counts(old.raw_color[bb][mask], old.raw_info[bb][mask], pixels[bb][mask])
-    for sl, color, paste, _ in done:
-        region = pixels[sl]
-        region[paste] = color[paste]
-    after = _counts(raw_color[bb][mask], raw_info[bb][mask], pixels[bb][mask])
-    s = old.stats
-    total = np.array([s.inside, s.seen, s.filled, s.unseen]) - before + after
-    return pixels, FillStats(*(int(v) for v in total))
 
 
 def _small_hole_clusters(fill_shape, cstats: np.ndarray, small: np.ndarray):
