@@ -6,7 +6,6 @@ server, with its real worker processes, exactly as a user starts it.
 
 from __future__ import annotations
 
-import os
 import signal
 import socket
 import subprocess
