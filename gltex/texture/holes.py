@@ -36,8 +36,21 @@ def nearest_fill(rgb: np.ndarray, valid: np.ndarray) -> np.ndarray:
     return rgb[src[idx, 0], src[idx, 1]]
 
 
+def _nearest_rgb(color: np.ndarray, seen: np.ndarray) -> np.ndarray:
+    return nearest_fill(np.ascontiguousarray(color[..., :3]), seen)
+
+
+def _inpaint_whole(rgb: np.ndarray, fill: np.ndarray, hole_stats: np.ndarray,
+                   small: np.ndarray) -> np.ndarray:
+    return cv2.inpaint(rgb, fill.astype(np.uint8), INPAINT_RADIUS, cv2.INPAINT_TELEA)
+
+
+INPAINT_RADIUS = 3  # texels (cv2.inpaint, Telea)
+
+
 def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
-              unseen_rgb: tuple[int, int, int] = (255, 0, 255), pad: int = 2) -> FillStats:
+              unseen_rgb: tuple[int, int, int] = (255, 0, 255), pad: int = 2, *,
+              nearest=_nearest_rgb, inpaint=_inpaint_whole) -> FillStats:
     """Fill small holes of one texture rectangle in place, mark large ones, pad edges.
 
     color (h, w, 4) uint8 RGBA view into a page; info (h, w, 4) from the resampling pass
@@ -46,6 +59,9 @@ def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
     around them and become opaque; larger ones keep alpha 0 and ``unseen_rgb``. Texels
     outside the triangles take the nearest seen colour, opaque within ``pad`` texels of
     the triangles, so bilinear lookups at triangle edges do not pull in background.
+    ``nearest(color, seen) -> rgb`` and ``inpaint(rgb, fill, hole_stats, small) -> rgb``
+    do the two image steps (defaults: over the whole rectangle; gltex.texture.rect_update
+    passes equal ones that work on crops).
     """
     inside = info[..., 2] > 127
     seen = inside & (color[..., 3] > 0)
@@ -55,7 +71,7 @@ def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
         color[..., :3] = unseen_rgb
         color[..., 3] = 0
         return FillStats(n_inside, 0, 0, n_inside)
-    rgb = nearest_fill(np.ascontiguousarray(color[..., :3]), seen)
+    rgb = nearest(color, seen)
     fill = np.zeros_like(holes)
     if holes.any():
         n, lab, stats, _ = cv2.connectedComponentsWithStats(holes.astype(np.uint8), 8)
@@ -63,7 +79,8 @@ def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
         small[1:] = stats[1:, cv2.CC_STAT_AREA] <= max_hole_texels
         fill = small[lab] & holes
         if fill.any():
-            rgb = cv2.inpaint(rgb, fill.astype(np.uint8), 3, cv2.INPAINT_TELEA)
+            rgb = inpaint(rgb, fill, stats, small)
+    rgb = np.ascontiguousarray(rgb)
     large = holes & ~fill
     rgb[large] = unseen_rgb
     band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),

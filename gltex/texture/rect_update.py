@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from gltex.texture.holes import FillStats, fill_rect
+from gltex.texture.holes import INPAINT_RADIUS, FillStats, fill_rect
 
 MAX_APPROX_STEPS = 2
 PARTIAL_MAX_FRACTION = 0.5   # more dirty texel area than this: resample the whole rectangle
@@ -78,7 +78,6 @@ def make_state(static, texel, candidates, primary, versions, gains, p, stats, ra
                      unseen.astype(np.int64), approx_steps)
 
 
-INPAINT_RADIUS = 3       # as holes.fill_rect
 RGB_MASK = np.uint32(0x00FFFFFF)  # RGB of a texel read as little-endian uint32
 _INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may interact
 
@@ -138,33 +137,10 @@ def fill_rect_fast(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
     if check:
         ref = color.copy()
         ref_stats = fill_rect(ref, info, max_hole_texels, unseen_rgb, pad=pad)
-    inside = info[..., 2] > 127
-    seen = inside & (color[..., 3] > 0)
-    holes = inside & ~seen
-    n_inside, n_seen = int(inside.sum()), int(seen.sum())
-    if n_seen == 0:
-        color[..., :3] = unseen_rgb
-        color[..., 3] = 0
-        stats = FillStats(n_inside, 0, 0, n_inside)
-    else:
-        rgb = _nearest_fill_fast(np.ascontiguousarray(color), seen)
-        fill = np.zeros_like(holes)
-        if holes.any():
-            n, lab, cstats, _ = cv2.connectedComponentsWithStats(holes.astype(np.uint8), 8)
-            small = np.zeros(n, bool)
-            small[1:] = cstats[1:, cv2.CC_STAT_AREA] <= max_hole_texels
-            fill = small[lab] & holes
-            if fill.any():
-                rgb = _inpaint_crops(rgb, fill, cstats, small)
-        rgb = np.ascontiguousarray(rgb)
-        large = holes & ~fill
-        rgb[large] = unseen_rgb
-        band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),
-                          iterations=pad).astype(bool) & ~inside
-        color[..., :3] = rgb
-        color[fill | band, 3] = 255
-        color[large, 3] = 0
-        stats = FillStats(n_inside, n_seen, int(fill.sum()), int(large.sum()))
+    stats = fill_rect(color, info, max_hole_texels, unseen_rgb, pad=pad,
+                      nearest=lambda c, seen: _nearest_fill_fast(np.ascontiguousarray(c),
+                                                                 seen),
+                      inpaint=_inpaint_crops)
     if check:
         np.testing.assert_array_equal(color, ref)
         assert stats == ref_stats, (stats, ref_stats)
