@@ -21,19 +21,19 @@ for losses with ``rho'' <= 0``.
 
 Observations must be grouped by camera (``camera_index`` non-decreasing). The dense reduced
 system suits up to a few hundred cameras; memory grows with the number of pairs of
-observations of one point. The solve runs OpenBLAS on one thread (see
+observations of one point. The solve runs BLAS on one thread (see
 :func:`single_threaded_blas`), like the one-thread Ceres runs it is compared with.
 """
 
 from __future__ import annotations
 
-import ctypes
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Callable, Iterator
 
 import numpy as np
 import scipy.linalg
+from threadpoolctl import threadpool_limits
 
 _MIN_LM_DIAGONAL = 1e-6
 _MAX_LM_DIAGONAL = 1e32
@@ -86,50 +86,15 @@ class SchurLMResult:
 Evaluate = Callable[[np.ndarray, np.ndarray, bool], object]
 
 
-_OPENBLAS_THREAD_SYMBOLS = (
-    ("scipy_openblas_get_num_threads64_", "scipy_openblas_set_num_threads64_"),
-    ("scipy_openblas_get_num_threads", "scipy_openblas_set_num_threads"),
-    ("openblas_get_num_threads64_", "openblas_set_num_threads64_"),
-    ("openblas_get_num_threads", "openblas_set_num_threads"),
-)
-
-
 @contextmanager
 def single_threaded_blas() -> Iterator[None]:
-    """Run the block with the loaded OpenBLAS libraries (numpy's and scipy's) on one thread.
+    """Run the block with the loaded BLAS libraries (numpy's and scipy's) on one thread.
 
-    The solver issues thousands of small BLAS calls; OpenBLAS's worker threads cost more
+    The solver issues thousands of small BLAS calls; the BLAS worker threads cost more
     than they save there, and on a busy 2-core machine they make it several times slower.
-    Linux only (reads /proc/self/maps); elsewhere, or without OpenBLAS, it changes nothing.
     """
-    restore = []
-    try:
-        with open("/proc/self/maps") as maps:
-            paths = sorted({line.split()[-1] for line in maps
-                            if "openblas" in line and ".so" in line})
-    except OSError:
-        paths = []
-    for path in paths:
-        try:
-            lib = ctypes.CDLL(path)
-        except OSError:
-            continue
-        for get_name, set_name in _OPENBLAS_THREAD_SYMBOLS:
-            get = getattr(lib, get_name, None)
-            set_ = getattr(lib, set_name, None)
-            if get is not None and set_ is not None:
-                get.restype = ctypes.c_int
-                set_.argtypes = [ctypes.c_int]
-                previous = int(get())
-                if previous != 1:
-                    set_(1)
-                    restore.append((set_, previous))
-                break
-    try:
+    with threadpool_limits(limits=1, user_api="blas"):
         yield
-    finally:
-        for set_, previous in restore:
-            set_(previous)
 
 
 class _Structure:
