@@ -10,7 +10,6 @@ exists only when the whole set does.
 
 from __future__ import annotations
 
-import io
 import os
 import re
 import shutil
@@ -20,9 +19,9 @@ from pathlib import Path
 from typing import Iterator
 
 import numpy as np
-from PIL import Image
 
 from gltex.errors import InputError
+from gltex.export import png as _png
 from gltex.io.atomic import atomic_write_bytes, atomic_write_text  # noqa: F401 (re-export)
 
 
@@ -111,9 +110,8 @@ def encode_png(image: np.ndarray) -> bytes:
 
 
 def _encode_png(image: np.ndarray) -> bytes:
-    buf = io.BytesIO()
-    Image.fromarray(np.ascontiguousarray(image), "RGBA").save(buf, format="PNG", compress_level=1)
-    return buf.getvalue()
+    # banded, multi-threaded encoder that reuses unchanged row bands (see gltex.export.png)
+    return _png.encode_png(image)
 
 
 def safe_name(name: str) -> str:
