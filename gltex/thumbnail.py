@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 
 from gltex.camera import Camera, Intrinsics, Pose
@@ -36,21 +37,35 @@ def three_quarter_camera(vertices: np.ndarray, size: tuple[int, int] = (800, 600
     return Camera(Intrinsics(w, h, f, f, (w - 1) / 2, (h - 1) / 2), pose, "thumbnail")
 
 
+def preview_texture(texture: np.ndarray, limit: int) -> np.ndarray:
+    """A texture page (h, w, 4) uint8 for previews: unseen texels (alpha < 128) grey, and
+    reduced by an integer factor (area averaging) until neither side exceeds ``limit``
+    texels (UVs are page fractions, so they stay valid)."""
+    t = texture.copy()
+    t[t[..., 3] < 128, :3] = UNSEEN_GREY
+    h, w = t.shape[:2]
+    factor = -(-max(h, w) // max(1, limit))  # ceil
+    if factor > 1:
+        t = cv2.resize(t, (max(1, w // factor), max(1, h // factor)),
+                       interpolation=cv2.INTER_AREA)
+    return t
+
+
 def render_thumbnail(gl, model: TexturedModel, *, size: int = 512,
                      camera: Camera | None = None, up=(0.0, 0.0, 1.0)) -> np.ndarray:
     """(h, w, 3) uint8 RGB preview: ``size`` px wide, 4:3, from ``camera`` or a default
     three-quarter view, over a light background."""
     if camera is None:
         camera = three_quarter_camera(model.vertices, (size, max(1, size * 3 // 4)), up=up)
-    # texels no photo saw are shown neutral grey rather than in the marker colour
-    shown = []
-    for t in model.textures:
-        t = t.copy()
-        t[t[..., 3] < 128, :3] = UNSEEN_GREY
-        shown.append(t)
+    supersample = 2
+    # texels no photo saw are shown neutral grey rather than in the marker colour; pages
+    # larger than the render are reduced first (what the mipmaps would give at the
+    # thumbnail's scale, without uploading and filtering every full-size page)
+    limit = supersample * max(camera.intrinsics.width, camera.intrinsics.height)
+    shown = [preview_texture(t, limit) for t in model.textures]
     from dataclasses import replace
 
-    out = render_model(gl, replace(model, textures=shown), camera, supersample=2,
+    out = render_model(gl, replace(model, textures=shown), camera, supersample=supersample,
                        outputs=("rgb", "alpha"))
     alpha = out.alpha[..., None]
     bg = np.array(BACKGROUND, np.float32)

@@ -247,6 +247,45 @@ def test_atlas_mode_retexture_matches_full_run(runs, gl):
     assert res.report["resident"]["cameras_rerendered"] == [first.name]
 
 
+def test_photo_derived_gsd_keeps_the_layout_after_a_pose_update(runs, gl):
+    """With the default options (GSD from the best photo, snapped to the 2^(1/8)
+    ladder) a pose correction leaves every façade's size, page and UVs as they were, so
+    the re-texture reuses rectangles; it still matches a full run with the new poses."""
+    options = TextureOptions(max_texels=2e6)
+    scene, true, first = runs["scene"], runs["true"], runs["first"]
+    with ResidentScene(scene, options, gl=gl) as resident:
+        before = resident.texture()
+        resident.update_poses({first.name: true[first.name]})
+        res = resident.retexture()
+        ref = texture_scene(resident.scene, options, gl=gl)
+    rects = lambda r: {q["name"]: (q["page"], q["rect"], q["gsd_m"]) for q in r.report["rects"]}
+    assert rects(res) == rects(before) == rects(ref)
+    for q in res.report["rects"]:  # snapped: a power of 2^(1/8), within 4.5 % of the photo's
+        k = 8 * np.log2(q["gsd_m"])
+        assert abs(k - round(k)) < 1e-9, q
+        assert abs(np.log2(q["gsd_m"] / q["gsd_best_photo_m"])) <= 1 / 16 + 1e-9 or \
+            q["gsd_m"] > q["gsd_best_photo_m"], q  # or coarsened by the caps
+    info = res.report["resident"]
+    assert info["rects_reused"] and not info["full_run"]
+    assert "size" not in " ".join(info["why_retextured"].values())
+    frac, duv = _compare(res.model, ref.model)
+    assert frac >= 0.999, frac
+    assert duv <= 1e-9, duv
+
+
+def test_snap_gsd_ladder():
+    from gltex.texture.facade_layout import snap_gsd
+
+    assert snap_gsd(0.01) == 2.0 ** (round(8 * np.log2(0.01)) / 8)
+    for g in np.geomspace(1e-3, 10, 57):
+        s, c = snap_gsd(g), snap_gsd(g, coarser=True)
+        assert abs(np.log2(s / g)) <= 1 / 16 + 1e-12      # nearest step
+        assert c >= g * (1 - 1e-12) and np.log2(c / g) < 1 / 8 + 1e-12  # next step up
+        assert snap_gsd(s) == s and snap_gsd(c, coarser=True) == c   # steps are fixed points
+    # poses refined a little: the same step (values well inside one step)
+    assert snap_gsd(0.0123) == snap_gsd(0.0123 * 1.01) == snap_gsd(0.0123 / 1.01)
+
+
 def _raw_rect_with_footprint(rng, h=300, w=360, pad=2):
     """``_raw_rect`` with scattered small holes and an area outside the triangles (a
     building's footprint on the ground) far from seen texels."""

@@ -6,8 +6,12 @@ the best photo to the façade times the pixel size over the focal length, i.e.
 ``GSD = depth / f_px`` metres per texel, where depth is the camera-z of the façade's
 visible triangles averaged with their pixel counts and "best" is the photo giving the
 smallest GSD among those that see a good part of the façade (>= 25 % of the best
-coverage). Texel (x, y) of a façade covers u in ``u_min + [x - pad, x + 1 - pad) * gsd``,
-v downwards from ``v_max``.
+coverage). That GSD is snapped to the nearest step of a ladder of ratio 2^(1/8)
+(``snap_gsd``: 2^(k/8) m, steps of 9 %), and a size cap coarsens it to a step of the same
+ladder, so the layout (texture sizes, pages, UVs) stays the same when the poses are refined
+a little and re-texturing after a pose update can keep it (gltex.texture.resident).
+Texel (x, y) of a façade covers u in ``u_min + [x - pad, x + 1 - pad) * gsd``, v downwards
+from ``v_max``.
 """
 
 from __future__ import annotations
@@ -24,6 +28,15 @@ from gltex.texture.resample import MAX_SAMPLES, PageLayout
 from gltex.visibility import Visibility
 
 PAD = 2  # texels of padding around every façade texture (bilinear lookups, dilation)
+GSD_STEPS_PER_OCTAVE = 8  # photo-derived GSDs are snapped to 2^(k / 8) m
+
+
+def snap_gsd(gsd: float, *, coarser: bool = False) -> float:
+    """``gsd`` (m/texel) snapped to the ladder 2^(k / GSD_STEPS_PER_OCTAVE) m: the nearest
+    step, or the nearest step at least as coarse (``coarser``, for size caps)."""
+    k = np.log2(gsd) * GSD_STEPS_PER_OCTAVE
+    k = np.ceil(k - 1e-9) if coarser else np.round(k)
+    return float(2.0 ** (k / GSD_STEPS_PER_OCTAVE))
 
 
 @dataclass(frozen=True)
@@ -135,9 +148,9 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
             continue
         good = cov >= 0.25 * cov.max()
         best = float(photo_gsd[f.facade_id][good].min())
-        g = float(gsd) if gsd else best
-        if not np.isfinite(g) or g <= 0:
+        if not gsd and not (np.isfinite(best) and best > 0):
             continue
+        g = float(gsd) if gsd else snap_gsd(best)
         usable.append((f, tuple(sorted(cand)), g, best))
     if not usable:
         return PageLayout([], np.zeros(0, np.int64), np.zeros(0, np.int32),
@@ -148,6 +161,8 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
     placements_in = []
     for (f, cand, g, best), sz in zip(usable, sizes):
         g_eff = g / scale
+        if not gsd and scale < 1.0:
+            g_eff = snap_gsd(g_eff, coarser=True)
         limit = (page_size - 2 * PAD - 1) / np.maximum(f.size, 1e-9)
         g_eff = max(g_eff, 1.0 / limit.min())
         placements_in.append((f, cand, g_eff, best))

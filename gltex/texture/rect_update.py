@@ -23,6 +23,8 @@ Texels are 8-bit: scaling rounds, so a rectangle is resampled whole after
 from __future__ import annotations
 
 import dataclasses
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import cv2
@@ -78,6 +80,19 @@ def make_state(static, texel, candidates, primary, versions, gains, p, stats, ra
                      unseen.astype(np.int64), approx_steps)
 
 
+_POOL: ThreadPoolExecutor | None = None
+
+
+def thread_pool() -> ThreadPoolExecutor:
+    """The process's pool for texel work that releases the GIL (cv2, large numpy ops):
+    one thread per core (GLTEX_THREADS overrides)."""
+    global _POOL
+    if _POOL is None:
+        n = int(os.environ.get("GLTEX_THREADS") or os.cpu_count() or 1)
+        _POOL = ThreadPoolExecutor(max_workers=max(1, n), thread_name_prefix="gltex-texels")
+    return _POOL
+
+
 RGB_MASK = np.uint32(0x00FFFFFF)  # RGB of a texel read as little-endian uint32
 _INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may interact
 
@@ -116,13 +131,15 @@ def _inpaint_crops(rgb: np.ndarray, fill: np.ndarray, stats: np.ndarray,
                       np.stack([x0, y1 - 2], 1)], 1).astype(np.float64)
     clusters = dirty_windows(texel, np.ones(len(ids), bool), w, h, gap=2 * r, tile=0)
     out = rgb.copy()
-    for (cx0, cy0, cx1, cy1), _ in clusters:
-        bx0, by0 = max(0, cx0 - r), max(0, cy0 - r)
-        bx1, by1 = min(w, cx1 + r), min(h, cy1 + r)
-        sl = np.s_[by0:by1, bx0:bx1]
+
+    def inpaint(box):
+        (cx0, cy0, cx1, cy1), _ = box
+        sl = np.s_[max(0, cy0 - r):min(h, cy1 + r), max(0, cx0 - r):min(w, cx1 + r)]
         m = fill[sl]
-        crop = cv2.inpaint(np.ascontiguousarray(rgb[sl]), m.astype(np.uint8),
-                           INPAINT_RADIUS, cv2.INPAINT_TELEA)
+        return sl, m, cv2.inpaint(np.ascontiguousarray(rgb[sl]), m.astype(np.uint8),
+                                  INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    # the crops are disjoint (clusters apart by twice the margin): inpainted side by side
+    for sl, m, crop in thread_pool().map(inpaint, clusters):
         out[sl][m] = crop[m]
     return out
 
@@ -307,11 +324,18 @@ def composite(old: RectState, scale: np.ndarray, window, color, info
     if raw_color is old.raw_color:
         raw_color = raw_color.copy()
     raw_info = old.raw_info.copy()
+    color32, info32 = _texels32(raw_color), _texels32(raw_info)
     for (x0, y0, x1, y1), c, i in zip(windows, colors, infos):
         cover = i[..., 2] > 127
-        raw_color[y0:y1, x0:x1][cover] = c[cover]
-        raw_info[y0:y1, x0:x1][cover] = i[cover]
+        np.copyto(color32[y0:y1, x0:x1], _texels32(c), where=cover)
+        np.copyto(info32[y0:y1, x0:x1], _texels32(i), where=cover)
     return raw_color, raw_info
+
+
+def _texels32(image: np.ndarray) -> np.ndarray:
+    """(h, w) uint32 view of an (h, w, 4) uint8 image (its last axis contiguous): one
+    element per texel, so masked copies move 4 bytes at once."""
+    return image.view(np.uint32)[..., 0]
 
 
 def _small_hole_clusters(fill_shape, cstats: np.ndarray, small: np.ndarray):
@@ -358,6 +382,9 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     n_inside, n_seen = int(inside.sum()), int(seen.sum())
     if n_seen == 0:
         return None
+    pool = thread_pool()
+    # the nearest-seen colours (one cv2 call, the GIL released) beside the hole labelling
+    nearest = pool.submit(_nearest_fill_fast, np.ascontiguousarray(raw_color), seen, True)
     holes = inside & ~seen
     fill = np.zeros_like(holes)
     crops = []
@@ -369,13 +396,13 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
         crops = _small_hole_clusters(fill.shape, cstats, small)
     large = holes & ~fill
     h, w = inside.shape
-    # colours as 32-bit texels (R | G << 8 | B << 16 | A << 24)
-    rgba0 = _nearest_fill_fast(np.ascontiguousarray(raw_color), seen, rgba_out=True)
-    new32 = rgba0.view(np.uint32).reshape(h, w) & RGB_MASK
     old_pixels = scaled(old.pixels, scale, old.unseen)
-    old32 = np.ascontiguousarray(old_pixels).view(np.uint32).reshape(h, w) & RGB_MASK
+    old32 = _texels32(np.ascontiguousarray(old_pixels)) & RGB_MASK
     old_small = (old.raw_info[..., 2] > 127) & ~(old.raw_color[..., 3] > 0) & (
         old.pixels[..., 3] == 255)
+    # colours as 32-bit texels (R | G << 8 | B << 16 | A << 24)
+    rgba0 = nearest.result()
+    new32 = _texels32(rgba0) & RGB_MASK
     changed = ((new32 != old32) & ~fill) | (fill != old_small)
     unseen32 = np.uint32(int(unseen_rgb[0]) | int(unseen_rgb[1]) << 8
                          | int(unseen_rgb[2]) << 16)
@@ -388,12 +415,13 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     alpha[large] = 0
     out32 |= alpha.astype(np.uint32) << np.uint32(24)
     pixels = out32.view(np.uint8).reshape(h, w, 4)
-    for sl in crops:
-        if not changed[sl].any():
-            continue
+
+    def inpaint(sl):
         m = fill[sl]
-        crop = cv2.inpaint(np.ascontiguousarray(rgba0[sl][..., :3]), m.astype(np.uint8),
-                           INPAINT_RADIUS, cv2.INPAINT_TELEA)
+        return sl, m, cv2.inpaint(np.ascontiguousarray(rgba0[sl][..., :3]), m.astype(np.uint8),
+                                  INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    # crops are disjoint (clusters apart by twice the reach): inpainted side by side
+    for sl, m, crop in pool.map(inpaint, [sl for sl in crops if changed[sl].any()]):
         pixels[sl][m, :3] = crop[m]
     return pixels, FillStats(n_inside, n_seen, int(fill.sum()), int(large.sum()))
 
