@@ -8,6 +8,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from gltex.texture.threads import thread_pool
+
 
 @dataclass(frozen=True)
 class FillStats:
@@ -24,25 +26,37 @@ class FillStats:
         return self.seen / self.inside if self.inside else 0.0
 
 
-def nearest_fill(rgb: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """Copy of ``rgb`` (h, w, 3) where every texel not ``valid`` takes the colour of the
-    nearest valid texel (Euclidean distance transform labels, row-major order)."""
-    if valid.all() or not valid.any():
-        return rgb.copy()
-    _, lab = cv2.distanceTransformWithLabels((~valid).astype(np.uint8), cv2.DIST_L2, 3,
-                                             labelType=cv2.DIST_LABEL_PIXEL)
-    src = np.argwhere(valid)  # row-major, matching the label numbering
-    idx = lab.astype(np.int64) - 1
-    return rgb[src[idx, 0], src[idx, 1]]
+RGB_MASK = np.uint32(0x00FFFFFF)     # RGB of a texel read as little-endian uint32
+ALPHA_MASK = np.uint32(0xFF000000)
 
 
-def _nearest_rgb(color: np.ndarray, seen: np.ndarray) -> np.ndarray:
-    return nearest_fill(np.ascontiguousarray(color[..., :3]), seen)
+def texels32(image: np.ndarray) -> np.ndarray:
+    """(h, w) uint32 view of an (h, w, 4) uint8 image (its last axis contiguous): one
+    element per texel (R | G << 8 | B << 16 | A << 24), so masked copies move 4 bytes."""
+    return image.view(np.uint32)[..., 0]
 
 
-def _inpaint_whole(rgb: np.ndarray, fill: np.ndarray, hole_stats: np.ndarray,
-                   small: np.ndarray) -> np.ndarray:
-    return cv2.inpaint(rgb, fill.astype(np.uint8), INPAINT_RADIUS, cv2.INPAINT_TELEA)
+def nearest_rgba(color: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """Contiguous copy of ``color`` (h, w, 4) where every texel not ``valid`` takes the
+    whole texel (RGB and alpha) of the nearest valid texel (Euclidean distance transform
+    labels, row-major order)."""
+    out = np.ascontiguousarray(color).copy()
+    if not (valid.all() or not valid.any()):
+        invalid = ~valid
+        _, lab = cv2.distanceTransformWithLabels(invalid.astype(np.uint8), cv2.DIST_L2, 3,
+                                                 labelType=cv2.DIST_LABEL_PIXEL)
+        src = np.flatnonzero(valid)  # row-major, matching the label numbering
+        q = np.flatnonzero(invalid)
+        flat = out.view(np.uint32).reshape(-1)
+        flat[q] = flat[src[lab.reshape(-1)[q].astype(np.int64) - 1]]
+    return out
+
+
+def _inpaint_whole(rgba: np.ndarray, fill: np.ndarray, hole_stats: np.ndarray,
+                   small: np.ndarray) -> None:
+    rgb = cv2.inpaint(np.ascontiguousarray(rgba[..., :3]), fill.astype(np.uint8),
+                      INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    rgba[fill, :3] = rgb[fill]
 
 
 INPAINT_RADIUS = 3  # texels (cv2.inpaint, Telea)
@@ -50,7 +64,7 @@ INPAINT_RADIUS = 3  # texels (cv2.inpaint, Telea)
 
 def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
               unseen_rgb: tuple[int, int, int] = (255, 0, 255), pad: int = 2, *,
-              nearest=_nearest_rgb, inpaint=_inpaint_whole) -> FillStats:
+              inpaint=_inpaint_whole) -> FillStats:
     """Fill small holes of one texture rectangle in place, mark large ones, pad edges.
 
     color (h, w, 4) uint8 RGBA view into a page; info (h, w, 4) from the resampling pass
@@ -59,9 +73,9 @@ def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
     around them and become opaque; larger ones keep alpha 0 and ``unseen_rgb``. Texels
     outside the triangles take the nearest seen colour, opaque within ``pad`` texels of
     the triangles, so bilinear lookups at triangle edges do not pull in background.
-    ``nearest(color, seen) -> rgb`` and ``inpaint(rgb, fill, hole_stats, small) -> rgb``
-    do the two image steps (defaults: over the whole rectangle; gltex.texture.rect_update
-    passes equal ones that work on crops).
+    ``inpaint(rgba, fill, hole_stats, small)`` inpaints the RGB of the ``fill`` texels of
+    the nearest-filled rectangle in place (default: over the whole rectangle;
+    gltex.texture.rect_update passes one that works on crops, with the same texels).
     """
     inside = info[..., 2] > 127
     seen = inside & (color[..., 3] > 0)
@@ -71,21 +85,26 @@ def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
         color[..., :3] = unseen_rgb
         color[..., 3] = 0
         return FillStats(n_inside, 0, 0, n_inside)
-    rgb = nearest(color, seen)
+    nearest = thread_pool().submit(nearest_rgba, color, seen)  # beside the hole labelling
     fill = np.zeros_like(holes)
+    stats = small = None
     if holes.any():
         n, lab, stats, _ = cv2.connectedComponentsWithStats(holes.astype(np.uint8), 8)
         small = np.zeros(n, bool)
         small[1:] = stats[1:, cv2.CC_STAT_AREA] <= max_hole_texels
-        fill = small[lab] & holes
-        if fill.any():
-            rgb = inpaint(rgb, fill, stats, small)
-    rgb = np.ascontiguousarray(rgb)
+        hole_idx = np.flatnonzero(holes)
+        fill.reshape(-1)[hole_idx] = small[lab.reshape(-1)[hole_idx]]
+    rgba = nearest.result()
+    if fill.any():
+        inpaint(rgba, fill, stats, small)
     large = holes & ~fill
-    rgb[large] = unseen_rgb
     band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),
                       iterations=pad).astype(bool) & ~inside
-    color[..., :3] = rgb
-    color[fill | band, 3] = 255
-    color[large, 3] = 0
+    # RGB from the filled copy, alpha as it was; then opaque where filled or padded
+    out = texels32(color)
+    out[...] = (texels32(rgba) & RGB_MASK) | (out & ALPHA_MASK)
+    out[fill | band] |= ALPHA_MASK
+    unseen32 = np.uint32(int(unseen_rgb[0]) | int(unseen_rgb[1]) << 8
+                         | int(unseen_rgb[2]) << 16)
+    out[large] = unseen32  # alpha 0
     return FillStats(n_inside, n_seen, int(fill.sum()), int(large.sum()))

@@ -23,14 +23,14 @@ Texels are 8-bit: scaling rounds, so a rectangle is resampled whole after
 from __future__ import annotations
 
 import dataclasses
-import os
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
 
-from gltex.texture.holes import INPAINT_RADIUS, FillStats, fill_rect
+from gltex.texture.holes import (INPAINT_RADIUS, RGB_MASK, FillStats, fill_rect, nearest_rgba,
+                                 texels32)
+from gltex.texture.threads import thread_pool
 
 MAX_APPROX_STEPS = 2
 PARTIAL_MAX_FRACTION = 0.5   # more dirty texel area than this: resample the whole rectangle
@@ -80,83 +80,38 @@ def make_state(static, texel, candidates, primary, versions, gains, p, stats, ra
                      unseen.astype(np.int64), approx_steps)
 
 
-_POOL: ThreadPoolExecutor | None = None
-
-
-def thread_pool() -> ThreadPoolExecutor:
-    """The process's pool for texel work that releases the GIL (cv2, large numpy ops):
-    one thread per core (GLTEX_THREADS overrides)."""
-    global _POOL
-    if _POOL is None:
-        n = int(os.environ.get("GLTEX_THREADS") or os.cpu_count() or 1)
-        _POOL = ThreadPoolExecutor(max_workers=max(1, n), thread_name_prefix="gltex-texels")
-    return _POOL
-
-
-RGB_MASK = np.uint32(0x00FFFFFF)  # RGB of a texel read as little-endian uint32
 _INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may interact
 
 
-def _nearest_fill_fast(rgba: np.ndarray, valid: np.ndarray, rgba_out: bool = False
-                       ) -> np.ndarray:
-    """holes.nearest_fill of ``rgba``'s RGB (h, w, 4 contiguous): the same labels, the
-    colours gathered as 32-bit texels and only where not ``valid``; returns (h, w, 3)
-    (``rgba_out``: the (h, w, 4) array, alpha copied along)."""
-    h, w = valid.shape
-    out = rgba.copy()
-    if not (valid.all() or not valid.any()):
-        invalid = ~valid
-        _, lab = cv2.distanceTransformWithLabels(invalid.astype(np.uint8), cv2.DIST_L2, 3,
-                                                 labelType=cv2.DIST_LABEL_PIXEL)
-        src = np.flatnonzero(valid)  # row-major, matching the label numbering
-        q = np.flatnonzero(invalid)
-        flat = out.view(np.uint32).reshape(-1)
-        flat[q] = flat[src[lab.reshape(-1)[q].astype(np.int64) - 1]]
-    return out if rgba_out else out[..., :3]
+def _inpaint_crops(rgba: np.ndarray, fill: np.ndarray, stats: np.ndarray,
+                   small: np.ndarray) -> None:
+    """cv2.inpaint (Telea, holes.fill_rect's radius) of the ``fill`` texels of ``rgba``'s
+    RGB in place, run on crops around clusters of the small holes (holes closer than the
+    inpainting's reach share a crop, each crop has that reach as margin) instead of the
+    whole rectangle: the same texels."""
+    crops = _small_hole_clusters(fill.shape, stats, small)
 
-
-def _inpaint_crops(rgb: np.ndarray, fill: np.ndarray, stats: np.ndarray,
-                   small: np.ndarray) -> np.ndarray:
-    """cv2.inpaint (Telea, holes.fill_rect's radius) of ``fill``, run on crops around
-    clusters of the small holes (holes closer than the inpainting's reach share a
-    crop, each crop has that reach as margin) instead of the whole rectangle."""
-    h, w = fill.shape
-    r = _INPAINT_REACH
-    ids = np.flatnonzero(small)
-    x0 = stats[ids, cv2.CC_STAT_LEFT]
-    y0 = stats[ids, cv2.CC_STAT_TOP]
-    x1 = x0 + stats[ids, cv2.CC_STAT_WIDTH]
-    y1 = y0 + stats[ids, cv2.CC_STAT_HEIGHT]
-    texel = np.stack([np.stack([x0, y0], 1), np.stack([x1 - 2, y1 - 2], 1),
-                      np.stack([x0, y1 - 2], 1)], 1).astype(np.float64)
-    clusters = dirty_windows(texel, np.ones(len(ids), bool), w, h, gap=2 * r, tile=0)
-    out = rgb.copy()
-
-    def inpaint(box):
-        (cx0, cy0, cx1, cy1), _ = box
-        sl = np.s_[max(0, cy0 - r):min(h, cy1 + r), max(0, cx0 - r):min(w, cx1 + r)]
+    def inpaint(sl):
         m = fill[sl]
-        return sl, m, cv2.inpaint(np.ascontiguousarray(rgb[sl]), m.astype(np.uint8),
+        return sl, m, cv2.inpaint(np.ascontiguousarray(rgba[sl][..., :3]), m.astype(np.uint8),
                                   INPAINT_RADIUS, cv2.INPAINT_TELEA)
-    # the crops are disjoint (clusters apart by twice the margin): inpainted side by side
-    for sl, m, crop in thread_pool().map(inpaint, clusters):
-        out[sl][m] = crop[m]
-    return out
+    # the crops are disjoint (clusters apart by twice the margin): inpainted side by side,
+    # written back after all are done (a crop reads texels of its margin only)
+    done = list(thread_pool().map(inpaint, crops))
+    for sl, m, crop in done:
+        rgba[sl][m, :3] = crop[m]
 
 
 def fill_rect_fast(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
                    unseen_rgb=(255, 0, 255), pad: int = 2, *, check: bool = False
                    ) -> FillStats:
-    """holes.fill_rect, the same texels, faster on large rectangles: the nearest-colour
-    copy only where texels are not seen, inpainting on crops around the small holes.
-    ``color`` must be a contiguous (h, w, 4) array. ``check``: also run fill_rect and
-    assert equality (tests)."""
+    """holes.fill_rect, the same texels, faster on large rectangles: inpainting on crops
+    around the small holes (side by side on the thread pool) instead of the whole
+    rectangle. ``check``: also run fill_rect and assert equality (tests)."""
     if check:
         ref = color.copy()
         ref_stats = fill_rect(ref, info, max_hole_texels, unseen_rgb, pad=pad)
     stats = fill_rect(color, info, max_hole_texels, unseen_rgb, pad=pad,
-                      nearest=lambda c, seen: _nearest_fill_fast(np.ascontiguousarray(c),
-                                                                 seen),
                       inpaint=_inpaint_crops)
     if check:
         np.testing.assert_array_equal(color, ref)
@@ -324,18 +279,12 @@ def composite(old: RectState, scale: np.ndarray, window, color, info
     if raw_color is old.raw_color:
         raw_color = raw_color.copy()
     raw_info = old.raw_info.copy()
-    color32, info32 = _texels32(raw_color), _texels32(raw_info)
+    color32, info32 = texels32(raw_color), texels32(raw_info)
     for (x0, y0, x1, y1), c, i in zip(windows, colors, infos):
         cover = i[..., 2] > 127
-        np.copyto(color32[y0:y1, x0:x1], _texels32(c), where=cover)
-        np.copyto(info32[y0:y1, x0:x1], _texels32(i), where=cover)
+        np.copyto(color32[y0:y1, x0:x1], texels32(c), where=cover)
+        np.copyto(info32[y0:y1, x0:x1], texels32(i), where=cover)
     return raw_color, raw_info
-
-
-def _texels32(image: np.ndarray) -> np.ndarray:
-    """(h, w) uint32 view of an (h, w, 4) uint8 image (its last axis contiguous): one
-    element per texel, so masked copies move 4 bytes at once."""
-    return image.view(np.uint32)[..., 0]
 
 
 def _small_hole_clusters(fill_shape, cstats: np.ndarray, small: np.ndarray):
@@ -384,7 +333,7 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
         return None
     pool = thread_pool()
     # the nearest-seen colours (one cv2 call, the GIL released) beside the hole labelling
-    nearest = pool.submit(_nearest_fill_fast, np.ascontiguousarray(raw_color), seen, True)
+    nearest = pool.submit(nearest_rgba, raw_color, seen)
     holes = inside & ~seen
     fill = np.zeros_like(holes)
     crops = []
@@ -397,12 +346,12 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     large = holes & ~fill
     h, w = inside.shape
     old_pixels = scaled(old.pixels, scale, old.unseen)
-    old32 = _texels32(np.ascontiguousarray(old_pixels)) & RGB_MASK
+    old32 = texels32(np.ascontiguousarray(old_pixels)) & RGB_MASK
     old_small = (old.raw_info[..., 2] > 127) & ~(old.raw_color[..., 3] > 0) & (
         old.pixels[..., 3] == 255)
     # colours as 32-bit texels (R | G << 8 | B << 16 | A << 24)
     rgba0 = nearest.result()
-    new32 = _texels32(rgba0) & RGB_MASK
+    new32 = texels32(rgba0) & RGB_MASK
     changed = ((new32 != old32) & ~fill) | (fill != old_small)
     unseen32 = np.uint32(int(unseen_rgb[0]) | int(unseen_rgb[1]) << 8
                          | int(unseen_rgb[2]) << 16)
