@@ -2,7 +2,7 @@
 
     python tools/bench_retexture.py [--preset default|small|both] [--sample-dir DIR]
                                     [--camera NAME] [--gsd M] [--max-texels N]
-                                    [--repeat N]
+                                    [--repeat N] [--singles K]
 
 On the sample scene (generated once and cached: default preset 24 photos 1600 x 1200 in
 /tmp/gltex-bench-sample, small preset 14 photos 640 x 480 in /tmp/gltex-bench-sample-small),
@@ -12,6 +12,8 @@ their true poses (sparse/), prints the seconds, the ratios to the full run, the 
 timings, which rectangles were re-textured (and why) and how far each re-texture is from
 a full run with the same poses (texels within 2 levels). ``--repeat N`` repeats the
 timings (the box may be shared: compare full run and re-texture of the same repeat).
+``--singles K`` moves K photos one at a time before the five (each re-texture after one
+changed pose; the match is checked for the first) and prints their median ratio.
 """
 
 from __future__ import annotations
@@ -70,7 +72,8 @@ def bench(preset: str, args, gl) -> None:
     names = [c.name for c in scene.cameras
              if not np.allclose(c.pose.t, true[c.name].t, atol=1e-9, rtol=0)]
     first = args.camera or names[0]
-    five = [n for n in names if n != first][:5]
+    singles = [first] + [n for n in names if n != first][:max(0, args.singles - 1)]
+    five = [n for n in names if n not in singles][:5]
     print(f"\n== {preset} sample: {root}, {len(scene.cameras)} photos "
           f"{scene.cameras[0].intrinsics.width}x{scene.cameras[0].intrinsics.height}, "
           f"{scene.mesh.n_faces} triangles, options gsd={args.gsd} "
@@ -80,20 +83,17 @@ def bench(preset: str, args, gl) -> None:
     for rep in range(args.repeat):
         if rep:
             print(f"-- repeat {rep + 1}/{args.repeat} (timings only)")
-        _bench_once(scene, true, options, first, five, gl, ratios, check=rep == 0)
-    if args.repeat > 1:
-        full = ratios["full"]
-        print(f"over {args.repeat} runs: full run min {min(full):.2f} s, median "
-              f"{np.median(full):.2f} s")
-        for label in ("1 changed pose", "5 changed poses"):
-            re = ratios[label]
-            per = [100 * r / f for r, f in zip(re, full)]
-            print(f"  {label}: retexture min {min(re):.2f} s = {100 * min(re) / min(full):.1f} % "
-                  f"of the fastest full run; per run {', '.join(f'{x:.1f}' for x in per)} % "
-                  f"(median {np.median(per):.1f} %)")
+        _bench_once(scene, true, options, singles, five, gl, ratios, check=rep == 0)
+    full = ratios["full"]
+    print(f"over {args.repeat} run(s): full run min {min(full):.2f} s, median "
+          f"{np.median(full):.2f} s")
+    for label in ("1 changed pose", "5 changed poses"):
+        per = ratios[label + " %"]
+        print(f"  {label}: re-texture {', '.join(f'{x:.1f}' for x in per)} % of the full "
+              f"run of the same repeat (median {np.median(per):.1f} %)")
 
 
-def _bench_once(scene, true, options, first, five, gl, ratios, check: bool) -> None:
+def _bench_once(scene, true, options, singles, five, gl, ratios, check: bool) -> None:
     t0 = time.perf_counter()
     texture_scene(scene, options, gl=gl)
     full_s = time.perf_counter() - t0
@@ -105,16 +105,18 @@ def _bench_once(scene, true, options, first, five, gl, ratios, check: bool) -> N
     print(f"full run (texture_scene): {full_s:.2f} s; ResidentScene.texture(): "
           f"{resident_full_s:.2f} s; held {resident.memory_bytes() / 1e6:.0f} MB")
 
-    for label, moved in (("1 changed pose", [first]), ("5 changed poses", five)):
+    steps = [("1 changed pose", [n]) for n in singles] + [("5 changed poses", five)]
+    for step, (label, moved) in enumerate(steps):
         resident.update_poses({n: true[n] for n in moved})
         t0 = time.perf_counter()
         res = resident.retexture()
         re_s = time.perf_counter() - t0
         ratios[label].append(re_s)
+        ratios.setdefault(label + " %", []).append(100 * re_s / full_s)
         info = res.report["resident"]
-        if not check:
-            print(f"{label}: retexture {re_s:.2f} s = {100 * re_s / full_s:.1f} % of the "
-                  f"full run ({full_s:.2f} s)")
+        if not check or 0 < step < len(singles):
+            print(f"{label} ({', '.join(moved)}): retexture {re_s:.2f} s = "
+                  f"{100 * re_s / full_s:.1f} % of the full run ({full_s:.2f} s)")
             continue
         t0 = time.perf_counter()
         ref = texture_scene(resident.scene, options, gl=gl)
@@ -142,6 +144,8 @@ def main(argv=None) -> int:
     ap.add_argument("--camera", help="the photo moved first (default: the first perturbed)")
     ap.add_argument("--gsd", type=float, default=None, help="fixed GSD (m/texel)")
     ap.add_argument("--max-texels", type=float, default=None)
+    ap.add_argument("--singles", type=int, default=1,
+                    help="photos moved one at a time (one re-texture each) before the five")
     ap.add_argument("--repeat", type=int, default=1,
                     help="repeat the full run and the re-textures (from a fresh resident "
                          "scene) this many times; the match is checked on the first")

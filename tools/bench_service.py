@@ -6,6 +6,11 @@ jobs over HTTP and times them from submission to completion (wall) and inside th
 (started -> finished). Prints one line per measurement.
 
     python tools/bench_service.py [--photos 14] [--large] [--jobs 4] [--workers 1]
+                                  [--singles K]
+
+``--singles K`` moves K photos one at a time (each update changes one pose) and prints
+each re-texture's time as a percentage of the full job and their median; the figure for
+the sample scene is ``--large --photos 24 --singles 5``.
 """
 
 from __future__ import annotations
@@ -18,6 +23,8 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import numpy as np  # noqa: E402
 
 from gltex.service.launcher import ServiceProcess, wait_job  # noqa: E402
 
@@ -46,6 +53,8 @@ def main(argv=None) -> int:
     p.add_argument("--jobs", type=int, default=4, help="queued jobs for the throughput run")
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--keep", type=Path, default=None)
+    p.add_argument("--singles", type=int, default=1,
+                   help="photos moved one at a time, one re-texture each")
     args = p.parse_args(argv)
 
     from gltex.sample import generate_sample
@@ -87,7 +96,10 @@ def main(argv=None) -> int:
 
             job, wall = _timed(c, texture())
             full = report("full texture (cold)", job, wall)
-            for k, chosen in ((1, names[:1]), (5, names[1:6])):
+            singles = max(1, min(args.singles, len(names) - 5))
+            percent = []
+            for k, chosen in ([(1, [n]) for n in names[:singles]]
+                              + [(5, names[singles:singles + 5])]):
                 changed = {n: perturbed[n] for n in chosen}
 
                 def update(changed=changed):
@@ -95,8 +107,15 @@ def main(argv=None) -> int:
                                   json={"poses": changed, "retexture": {}}).json()["job"]
 
                 job, wall = _timed(c, update)
-                inside = report(f"re-texture after {k} pose(s) changed", job, wall)
-                print(f"{'':<34} speed-up vs full {full / inside:5.2f}x")
+                label = (f"re-texture, {chosen[0]} moved" if k == 1
+                         else f"re-texture after {k} poses changed")
+                inside = report(label, job, wall)
+                if k == 1:
+                    percent.append(100 * inside / full)
+                print(f"{'':<34} {100 * inside / full:5.1f} % of the full job "
+                      f"(speed-up {full / inside:5.2f}x)")
+            print(f"one pose changed: re-texture {', '.join(f'{x:.1f}' for x in percent)} % "
+                  f"of the full job, median {np.median(percent):.1f} %")
             job, wall = _timed(c, texture({"colour_adjust": True, "max_angle_deg": 88.0}))
             report("full texture, new options (cold)", job, wall)
 
