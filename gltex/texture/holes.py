@@ -30,6 +30,11 @@ RGB_MASK = np.uint32(0x00FFFFFF)     # RGB of a texel read as little-endian uint
 ALPHA_MASK = np.uint32(0xFF000000)
 
 
+def rgb32(rgb) -> np.uint32:
+    """An (R, G, B) colour as a 32-bit texel with alpha 0 (``texels32``' layout)."""
+    return np.uint32(int(rgb[0]) | int(rgb[1]) << 8 | int(rgb[2]) << 16)
+
+
 def texels32(image: np.ndarray) -> np.ndarray:
     """(h, w) uint32 view of an (h, w, 4) uint8 image (its last axis contiguous): one
     element per texel (R | G << 8 | B << 16 | A << 24), so masked copies move 4 bytes."""
@@ -104,7 +109,5 @@ def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
     out = texels32(color)
     out[...] = (texels32(rgba) & RGB_MASK) | (out & ALPHA_MASK)
     out[fill | band] |= ALPHA_MASK
-    unseen32 = np.uint32(int(unseen_rgb[0]) | int(unseen_rgb[1]) << 8
-                         | int(unseen_rgb[2]) << 16)
-    out[large] = unseen32  # alpha 0
+    out[large] = rgb32(unseen_rgb)  # alpha 0
     return FillStats(n_inside, n_seen, int(fill.sum()), int(large.sum()))

@@ -29,7 +29,7 @@ import cv2
 import numpy as np
 
 from gltex.texture.holes import (INPAINT_RADIUS, RGB_MASK, FillStats, fill_rect, nearest_rgba,
-                                 texels32)
+                                 rgb32, texels32)
 from gltex.texture.threads import thread_pool
 
 MAX_APPROX_STEPS = 2
@@ -89,17 +89,20 @@ def _inpaint_crops(rgba: np.ndarray, fill: np.ndarray, stats: np.ndarray,
     RGB in place, run on crops around clusters of the small holes (holes closer than the
     inpainting's reach share a crop, each crop has that reach as margin) instead of the
     whole rectangle: the same texels."""
-    crops = _small_hole_clusters(fill.shape, stats, small)
+    _inpaint_slices(rgba, fill, _small_hole_clusters(fill.shape, stats, small), rgba)
 
+
+def _inpaint_slices(rgba: np.ndarray, fill: np.ndarray, crops: list, out: np.ndarray
+                    ) -> None:
+    """cv2.inpaint (Telea) of the ``fill`` texels of ``rgba``'s RGB within each crop
+    (slices, disjoint: ``_small_hole_clusters``' crops), side by side on the thread pool;
+    written into ``out``'s RGB after all are done (``out`` may be ``rgba``)."""
     def inpaint(sl):
         m = fill[sl]
         return sl, m, cv2.inpaint(np.ascontiguousarray(rgba[sl][..., :3]), m.astype(np.uint8),
                                   INPAINT_RADIUS, cv2.INPAINT_TELEA)
-    # the crops are disjoint (clusters apart by twice the margin): inpainted side by side,
-    # written back after all are done (a crop reads texels of its margin only)
-    done = list(thread_pool().map(inpaint, crops))
-    for sl, m, crop in done:
-        rgba[sl][m, :3] = crop[m]
+    for sl, m, crop in list(thread_pool().map(inpaint, crops)):
+        out[sl][m, :3] = crop[m]
 
 
 def fill_rect_fast(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
@@ -331,9 +334,8 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     n_inside, n_seen = int(inside.sum()), int(seen.sum())
     if n_seen == 0:
         return None
-    pool = thread_pool()
     # the nearest-seen colours (one cv2 call, the GIL released) beside the hole labelling
-    nearest = pool.submit(nearest_rgba, raw_color, seen)
+    nearest = thread_pool().submit(nearest_rgba, raw_color, seen)
     holes = inside & ~seen
     fill = np.zeros_like(holes)
     crops = []
@@ -353,10 +355,8 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     rgba0 = nearest.result()
     new32 = texels32(rgba0) & RGB_MASK
     changed = ((new32 != old32) & ~fill) | (fill != old_small)
-    unseen32 = np.uint32(int(unseen_rgb[0]) | int(unseen_rgb[1]) << 8
-                         | int(unseen_rgb[2]) << 16)
     out32 = np.where(fill, old32, new32)
-    out32[large] = unseen32
+    out32[large] = rgb32(unseen_rgb)
     band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),
                       iterations=pad).astype(bool) & ~inside
     alpha = raw_color[..., 3].copy()
@@ -364,14 +364,7 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     alpha[large] = 0
     out32 |= alpha.astype(np.uint32) << np.uint32(24)
     pixels = out32.view(np.uint8).reshape(h, w, 4)
-
-    def inpaint(sl):
-        m = fill[sl]
-        return sl, m, cv2.inpaint(np.ascontiguousarray(rgba0[sl][..., :3]), m.astype(np.uint8),
-                                  INPAINT_RADIUS, cv2.INPAINT_TELEA)
-    # crops are disjoint (clusters apart by twice the reach): inpainted side by side
-    for sl, m, crop in pool.map(inpaint, [sl for sl in crops if changed[sl].any()]):
-        pixels[sl][m, :3] = crop[m]
+    _inpaint_slices(rgba0, fill, [sl for sl in crops if changed[sl].any()], pixels)
     return pixels, FillStats(n_inside, n_seen, int(fill.sum()), int(large.sum()))
 
 
