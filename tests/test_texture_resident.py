@@ -311,7 +311,7 @@ def test_fast_fill_equals_fill_rect():
         color, info = _raw_rect_with_footprint(rng)
         a, b = color.copy(), color.copy()
         sa = fill_rect(a, info, max_hole, (255, 0, 255), pad=2)
-        sb = fill_rect_fast(b, info, max_hole, (255, 0, 255), pad=2)
+        sb, _ = fill_rect_fast(b, info, max_hole, (255, 0, 255), pad=2)
         np.testing.assert_array_equal(a, b)
         assert sa == sb
 
@@ -347,6 +347,51 @@ def test_changed_refill_equals_filling_the_whole_rectangle():
     exp_stats = fill_rect(expected, info, max_hole, unseen, pad=2)
     np.testing.assert_array_equal(got[0], expected)
     assert got[1] == exp_stats
+
+
+@pytest.mark.parametrize("seen_changes", [False, True])
+def test_refill_with_the_kept_hole_map_equals_filling_the_whole_rectangle(seen_changes):
+    """The old state carries its HoleMap (as ResidentScene keeps it) and the changed
+    windows are given: colours change in two windows (and, in one case, which texels are
+    seen); the refill equals filling the whole new rectangle, and its HoleMap equals one
+    made from scratch for the new raw output."""
+    from types import SimpleNamespace
+
+    from gltex.texture.holes import fill_rect, fill_rect_mapped
+    from gltex.texture.rect_update import fill_rect_fast, make_state, refill_changed
+
+    rng = np.random.default_rng(6)
+    color, info = _raw_rect_with_footprint(rng)
+    max_hole, unseen = 100, (255, 0, 255)
+    pixels = color.copy()
+    stats, holes = fill_rect_fast(pixels, info, max_hole, unseen, pad=2)
+    place = SimpleNamespace(page=0, x=0, y=0)
+    old = make_state((), np.zeros((0, 3, 2)), [], None, [], np.ones((1, 3)), place, stats,
+                     color, info, pixels, 0, holes)
+    new = color.copy()
+    windows = [(100, 150, 160, 200), (250, 20, 300, 60)]
+    for x0, y0, x1, y1 in windows:
+        part = new[y0:y1, x0:x1]
+        seen = part[..., 3] > 0
+        part[..., :3] = np.where(seen[..., None], rng.integers(0, 255, (y1 - y0, x1 - x0, 3)),
+                                 0)
+    if seen_changes:
+        new[30:33, 270:273] = 0            # a new small hole
+        new[160:170, 110:120, 3] = 0       # and a bigger unseen patch
+        new[160:170, 110:120, :3] = 0
+    got = refill_changed(old, np.ones(3), new, info, max_hole, unseen, 2, windows)
+    assert got is not None
+    expected = new.copy()
+    exp_stats, exp_holes = fill_rect_mapped(expected, info, max_hole, unseen, pad=2)
+    np.testing.assert_array_equal(got[0], expected)
+    assert got[1] == exp_stats
+    for name in ("kind", "near_idx", "near_src", "small_idx", "large_idx", "band_idx"):
+        np.testing.assert_array_equal(getattr(got[2], name), getattr(exp_holes, name))
+    assert (got[2] is holes) is not seen_changes  # kept as it was when nothing else is seen
+    # the same through fill_rect, the function full runs use
+    again = new.copy()
+    assert fill_rect(again, info, max_hole, unseen, pad=2) == exp_stats
+    np.testing.assert_array_equal(again, expected)
 
 
 def test_dirty_windows_cluster_and_tile():

@@ -28,8 +28,9 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from gltex.texture.holes import (INPAINT_RADIUS, RGB_MASK, FillStats, fill_rect, nearest_rgba,
-                                 rgb32, texels32)
+from gltex.texture.holes import (ALPHA_MASK, BAND, INPAINT_RADIUS, LARGE, RGB_MASK, SEEN,
+                                 SMALL, FillStats, HoleMap, fill_rect, fill_rect_mapped,
+                                 hole_map, rgb32, texels32)
 from gltex.texture.threads import thread_pool
 
 MAX_APPROX_STEPS = 2
@@ -58,12 +59,14 @@ class RectState:
     pixels: np.ndarray            # (h, w, 4) uint8 after hole filling
     unseen: np.ndarray            # flat indices of texels marked unseen
     approx_steps: int = 0
+    holes: HoleMap | None = None  # how its hole filling treated each texel
 
     @property
     def nbytes(self) -> int:
         return int(sum(a.nbytes for a in (self.texel, self.gains, self.raw_color,
                                            self.raw_info, self.pixels, self.unseen))
-                   + 16 * len(self.candidates))
+                   + 16 * len(self.candidates)
+                   + (self.holes.nbytes if self.holes is not None else 0))
 
     def gain_of(self, photos) -> np.ndarray:
         pos = {p: k for k, p in enumerate(self.photos)}
@@ -71,13 +74,16 @@ class RectState:
 
 
 def make_state(static, texel, candidates, primary, versions, gains, p, stats, raw_color,
-               raw_info, pixels, approx_steps=0) -> RectState:
+               raw_info, pixels, approx_steps=0, holes: HoleMap | None = None) -> RectState:
     photos = tuple(sorted({i for c in candidates for i in c}))
-    unseen = np.flatnonzero((raw_info[..., 2] > 127) & (pixels[..., 3] == 0))
+    if holes is not None:
+        unseen = holes.large_idx
+    else:
+        unseen = np.flatnonzero((raw_info[..., 2] > 127) & (pixels[..., 3] == 0))
     return RectState(static, texel, list(candidates), primary, list(versions), photos,
                      gains[list(photos)].copy() if photos else np.zeros((0, 3)),
                      p.page, p.x, p.y, stats, raw_color, raw_info, pixels,
-                     unseen.astype(np.int64), approx_steps)
+                     unseen.astype(np.int64), approx_steps, holes)
 
 
 _INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may interact
@@ -107,19 +113,20 @@ def _inpaint_slices(rgba: np.ndarray, fill: np.ndarray, crops: list, out: np.nda
 
 def fill_rect_fast(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
                    unseen_rgb=(255, 0, 255), pad: int = 2, *, check: bool = False
-                   ) -> FillStats:
+                   ) -> tuple[FillStats, HoleMap | None]:
     """holes.fill_rect, the same texels, faster on large rectangles: inpainting on crops
     around the small holes (side by side on the thread pool) instead of the whole
-    rectangle. ``check``: also run fill_rect and assert equality (tests)."""
+    rectangle. Returns its stats and HoleMap (for ``refill_changed``). ``check``: also
+    run fill_rect and assert equality (tests)."""
     if check:
         ref = color.copy()
         ref_stats = fill_rect(ref, info, max_hole_texels, unseen_rgb, pad=pad)
-    stats = fill_rect(color, info, max_hole_texels, unseen_rgb, pad=pad,
-                      inpaint=_inpaint_crops)
+    stats, holes = fill_rect_mapped(color, info, max_hole_texels, unseen_rgb, pad=pad,
+                                    inpaint=_inpaint_crops)
     if check:
         np.testing.assert_array_equal(color, ref)
         assert stats == ref_stats, (stats, ref_stats)
-    return stats
+    return stats, holes
 
 
 def scale_lut(scale: np.ndarray) -> np.ndarray:
@@ -310,62 +317,104 @@ def _small_hole_clusters(fill_shape, cstats: np.ndarray, small: np.ndarray):
     return out
 
 
+def _scaled_texels(pixels: np.ndarray, scale: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """The texels at flat indices ``idx`` of ``pixels`` (h, w, 4), RGB times ``scale``
+    (``scaled``'s rounding), as uint32."""
+    texels = np.ascontiguousarray(pixels.reshape(-1, 4)[idx])
+    if not np.all(scale == 1.0):
+        lut = scale_lut(scale)[0]
+        texels = np.ascontiguousarray(np.stack([lut[texels[:, c], c] for c in range(4)], 1))
+    return texels.view(np.uint32).reshape(-1)
+
+
 def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
-                   raw_info: np.ndarray, max_hole: int, unseen_rgb, pad: int
-                   ) -> tuple[np.ndarray, FillStats] | None:
+                   raw_info: np.ndarray, max_hole: int, unseen_rgb, pad: int,
+                   windows: list | None = None) -> tuple[np.ndarray, FillStats, HoleMap] | None:
     """Hole filling of the new raw output (``composite``'s) with the old filled texels
     (RGB scaled) where it gives the same: what ``fill_rect_fast`` gives for the whole
-    rectangle, without inpainting again the clusters of small holes whose inputs did
-    not change. None when the triangles' footprint changed (then fill it whole).
+    rectangle (pixels, stats and HoleMap), without inpainting again the clusters of
+    small holes whose inputs did not change. ``windows``: the (x0, y0, x1, y1) windows
+    outside which the raw output is the old one (RGB scaled), None = anywhere. None when
+    the triangles' footprint changed (then fill it whole).
 
     Exact everywhere a full fill is: the nearest-seen colour of every texel outside the
-    triangles and the hole classification (by area) come from the whole rectangle; a
-    cluster of small holes (``_inpaint_crops``' crops: holes closer than the
-    inpainting's reach share one, with that reach as margin) is inpainted again when
-    anything in its crop changed: a known texel's colour (seen, outside the
-    triangles or in a large hole, compared with the old filled texel scaled; large
-    holes always count as changed) or which texels are small holes. The other
-    clusters keep their old texels scaled, as reused rectangles do.
+    triangles and the hole classification (by area) are the whole rectangle's (the old
+    HoleMap's when no texel's seen state changed, else classified again); a cluster of
+    small holes (``_inpaint_crops``' crops: holes closer than the inpainting's reach
+    share one, with that reach as margin) is inpainted again when anything in its crop
+    changed: a known texel's colour (seen, outside the triangles or in a large hole,
+    compared with the old filled texel scaled; large holes always count as changed) or
+    which texels are small holes. The other clusters keep their old texels scaled, as
+    reused rectangles do.
     """
+    h, w = raw_info.shape[:2]
+    old_map = old.holes
+    if old_map is None or old_map.max_hole != max_hole or old_map.pad != pad:
+        old_map = _map_of(old.raw_color, old.raw_info, max_hole, pad)
+        if old_map is None:
+            return None
+    old_kind = old_map.kind
+    # the footprint and the seen texels can only have changed inside the windows
+    seen_changed = False
+    for x0, y0, x1, y1 in (windows if windows is not None else [(0, 0, w, h)]):
+        k = old_kind[y0:y1, x0:x1]
+        inside = raw_info[y0:y1, x0:x1, 2] > 127
+        if not np.array_equal(inside, k >= SEEN):
+            return None
+        if not seen_changed:
+            seen_changed = not np.array_equal(inside & (raw_color[y0:y1, x0:x1, 3] > 0),
+                                              k == SEEN)
+    if seen_changed:
+        inside = old_kind >= SEEN
+        seen = inside & (raw_color[..., 3] > 0)
+        if not seen.any():
+            return None
+        new_map = hole_map(inside, seen, max_hole, pad, band=old_kind == BAND)
+    else:
+        new_map = old_map
+    kind = new_map.kind
+    # nearest-filled texels (whole texels, as holes.fill_rect fills before inpainting)
+    flat = texels32(np.ascontiguousarray(raw_color)).reshape(-1)
+    near = flat.copy()
+    near[new_map.near_idx] = flat[new_map.near_src]
+    out = flat.copy()
+    out[new_map.near_idx] = (near[new_map.near_idx] & RGB_MASK) | (flat[new_map.near_idx]
+                                                                    & ALPHA_MASK)
+    # small holes: the old texels scaled, opaque (inpainted again below where changed)
+    out[new_map.small_idx] = _scaled_texels(old.pixels, scale, new_map.small_idx) | ALPHA_MASK
+    out[new_map.band_idx] |= ALPHA_MASK
+    out[new_map.large_idx] = rgb32(unseen_rgb)  # alpha 0
+    if new_map.crops is None:
+        new_map.crops = _small_hole_clusters((h, w), new_map.cstats, new_map.small)
+    near2 = near.reshape(h, w)
+    lut = scale_lut(scale)[0]
+    redo = []
+    for sl in new_map.crops:
+        fill_c = kind[sl] == SMALL
+        if not np.array_equal(fill_c, old_kind[sl] == SMALL):
+            redo.append(sl)
+            continue
+        old_px = old.pixels[sl]
+        old_c = cv2.LUT(old_px, lut[None]) if not np.all(scale == 1.0) else old_px
+        old32 = texels32(np.ascontiguousarray(old_c)).copy()
+        keep = old_kind[sl] == LARGE  # marked unseen: not scaled
+        old32[keep] = texels32(np.ascontiguousarray(old_px))[keep]
+        if np.any(((near2[sl] ^ old32) & RGB_MASK).astype(bool) & ~fill_c):
+            redo.append(sl)
+    pixels = out.view(np.uint8).reshape(h, w, 4)
+    if redo:
+        _inpaint_slices(near.view(np.uint8).reshape(h, w, 4), kind == SMALL, redo, pixels)
+    stats = FillStats(new_map.n_inside, new_map.n_seen, int(new_map.small_idx.size),
+                      int(new_map.large_idx.size))
+    return pixels, stats, new_map
+
+
+def _map_of(raw_color: np.ndarray, raw_info: np.ndarray, max_hole: int, pad: int
+            ) -> HoleMap | None:
+    """The HoleMap that filling this raw output makes (None: nothing seen)."""
     inside = raw_info[..., 2] > 127
-    if not np.array_equal(inside, old.raw_info[..., 2] > 127):
-        return None
     seen = inside & (raw_color[..., 3] > 0)
-    n_inside, n_seen = int(inside.sum()), int(seen.sum())
-    if n_seen == 0:
-        return None
-    # the nearest-seen colours (one cv2 call, the GIL released) beside the hole labelling
-    nearest = thread_pool().submit(nearest_rgba, raw_color, seen)
-    holes = inside & ~seen
-    fill = np.zeros_like(holes)
-    crops = []
-    if holes.any():
-        n, lab, cstats, _ = cv2.connectedComponentsWithStats(holes.astype(np.uint8), 8)
-        small = np.zeros(n, bool)
-        small[1:] = cstats[1:, cv2.CC_STAT_AREA] <= max_hole
-        fill = small[lab] & holes
-        crops = _small_hole_clusters(fill.shape, cstats, small)
-    large = holes & ~fill
-    h, w = inside.shape
-    old_pixels = scaled(old.pixels, scale, old.unseen)
-    old32 = texels32(np.ascontiguousarray(old_pixels)) & RGB_MASK
-    old_small = (old.raw_info[..., 2] > 127) & ~(old.raw_color[..., 3] > 0) & (
-        old.pixels[..., 3] == 255)
-    # colours as 32-bit texels (R | G << 8 | B << 16 | A << 24)
-    rgba0 = nearest.result()
-    new32 = texels32(rgba0) & RGB_MASK
-    changed = ((new32 != old32) & ~fill) | (fill != old_small)
-    out32 = np.where(fill, old32, new32)
-    out32[large] = rgb32(unseen_rgb)
-    band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),
-                      iterations=pad).astype(bool) & ~inside
-    alpha = raw_color[..., 3].copy()
-    alpha[fill | band] = 255
-    alpha[large] = 0
-    out32 |= alpha.astype(np.uint32) << np.uint32(24)
-    pixels = out32.view(np.uint8).reshape(h, w, 4)
-    _inpaint_slices(rgba0, fill, [sl for sl in crops if changed[sl].any()], pixels)
-    return pixels, FillStats(n_inside, n_seen, int(fill.sum()), int(large.sum()))
+    return hole_map(inside, seen, max_hole, pad) if seen.any() else None
 
 
 def moved(state: RectState, p) -> RectState:

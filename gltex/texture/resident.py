@@ -405,7 +405,8 @@ class ResidentScene:
             if d.kind == "redo":
                 raw_color, raw_info = np.ascontiguousarray(color).copy(), np.ascontiguousarray(info)
                 pixels, steps = np.ascontiguousarray(color), 0
-                stats = fill_rect_fast(pixels, raw_info, max_hole, options.unseen_rgb, pad=PAD)
+                stats, holes = fill_rect_fast(pixels, raw_info, max_hole, options.unseen_rgb,
+                                              pad=PAD)
             else:
                 old = self._rects[key]
                 windows = [q[1] for q in parts]
@@ -413,16 +414,16 @@ class ResidentScene:
                                                 [q[3] for q in parts])
                 steps = old.approx_steps + (0 if np.all(d.scale == 1.0) else 1)
                 done = refill_changed(old, d.scale, raw_color, raw_info, max_hole,
-                                      options.unseen_rgb, PAD)
+                                      options.unseen_rgb, PAD, windows)
                 if done is None:
                     whole_fill.append(p.label)
                     pixels = raw_color.copy()
-                    stats = fill_rect_fast(pixels, raw_info, max_hole, options.unseen_rgb,
-                                           pad=PAD)
+                    stats, holes = fill_rect_fast(pixels, raw_info, max_hole,
+                                                  options.unseen_rgb, pad=PAD)
                 else:
-                    pixels, stats = done
+                    pixels, stats, holes = done
             rects[key] = make_state(*inputs[key], gains, p, stats, raw_color, raw_info,
-                                    pixels, steps)
+                                    pixels, steps, holes)
         timings["holes_s"] = time.perf_counter() - t0
 
         t0 = time.perf_counter()
