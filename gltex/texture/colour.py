@@ -68,17 +68,34 @@ class ColourObservations:
         self.rgb.append(acc / 9.0)
 
 
+def _stable_order(keys: np.ndarray, n: int) -> np.ndarray:
+    """np.argsort(keys, kind="stable") for keys in [0, n); as uint16 (radix sort) if they fit."""
+    return np.argsort(keys.astype(np.uint16) if n <= 1 << 16 else keys, kind="stable")
+
+
 def solve_gains(obs: ColourObservations, n_photos: int, *, iterations: int = 60,
                 huber: float = 0.1, limits: tuple[float, float] = (0.25, 4.0)) -> np.ndarray:
-    """(n_photos, 3) multiplicative gains; 1 for photos without overlaps."""
+    """(n_photos, 3) multiplicative gains; 1 for photos without overlaps.
+
+    Alternating least squares: the points' true log colours given the gains, then the
+    gains given the true colours (gauge ``mean log g = 0`` over the photos with
+    observations), Huber reweighting every 5 iterations, gains clipped to ``limits``.
+    The per-point and per-photo weighted sums are sparse products with the weighted
+    photo-point incidence (the weighted sums of the log colours and of the weights only
+    change with the weights); tests/gain_reference.py keeps the straightforward form.
+    """
+    from scipy.sparse import csr_matrix
+
     gains = np.ones((n_photos, 3))
     if not obs.photo:
         return gains
     photo = np.concatenate(obs.photo)
     point = np.concatenate(obs.point)
     rgb = np.concatenate(obs.rgb)
-    keep = rgb.min(1) >= 8.0  # away from the dark toe and
-    keep &= rgb.max(1) <= 247.0  # clipped highlights
+    # away from the dark toe and clipped highlights (min / max over the channels, written
+    # out: rgb.min(1) is several times slower on (m, 3))
+    keep = np.minimum(np.minimum(rgb[:, 0], rgb[:, 1]), rgb[:, 2]) >= 8.0
+    keep &= np.maximum(np.maximum(rgb[:, 0], rgb[:, 1]), rgb[:, 2]) <= 247.0
     photo, point, rgb = photo[keep], point[keep], rgb[keep]
     seen_by = np.bincount(point, minlength=len(obs.points))
     multi = seen_by[point] >= 2
@@ -87,28 +104,61 @@ def solve_gains(obs: ColourObservations, n_photos: int, *, iterations: int = 60,
         return gains
     n_pts = len(obs.points)
     has = np.bincount(photo, minlength=n_photos) > 0
-    # one bincount per sum for the three channels: bin 3 * index + channel (the same
-    # additions in the same order as one bincount per channel)
-    chan = np.arange(3)
-    point3 = (3 * point[:, None] + chan).ravel()
-    photo3 = (3 * photo[:, None] + chan).ravel()
 
-    def sums(index3, values, n):
-        return np.bincount(index3, weights=values.ravel(), minlength=3 * n).reshape(n, 3)
+    # Observations sorted by point; arrays are channel-major and ravelled (entry
+    # c * m + k is observation k in channel c), so that row c * n_pts + p of the
+    # incidence P holds the observations of point p in channel c, contiguously. Q is the
+    # same incidence by photo (rows c * n_photos + i) with its entries in the order
+    # `q_order`. The entries of both are the observations' weights.
+    order = _stable_order(point, n_pts)
+    photo, point = photo[order], point[order]
+    logc = np.ascontiguousarray(logc[order].T).ravel()
+    m = photo.size
+    chan = np.arange(3)[:, None]
+    p_row = (point + n_pts * chan).ravel()  # row of P = column of Q, per entry
+    p_col = (photo + n_photos * chan).ravel()  # column of P = row of Q, per entry
+    q_order = (_stable_order(photo, n_photos) + m * chan).ravel()
+    p_ptr = np.concatenate(([0], np.cumsum(np.bincount(p_row, minlength=3 * n_pts))))
+    q_ptr = np.concatenate(([0], np.cumsum(np.bincount(p_col, minlength=3 * n_photos))))
+    P = csr_matrix((np.ones(3 * m), p_col, p_ptr), shape=(3 * n_pts, 3 * n_photos))
+    Q = csr_matrix((np.ones(3 * m), p_row[q_order], q_ptr), shape=(3 * n_photos, 3 * n_pts))
+    w, wq = P.data, Q.data  # the weights, in the order of P and of Q (updated in place)
+    logc_q = logc[q_order]
+    q_has = q_ptr[:-1] < q_ptr[1:]
+    q_start = q_ptr[:-1][q_has]
+    buf = np.empty(3 * m)
 
-    a = np.zeros((n_photos, 3))
-    w = np.ones((photo.size, 3))
+    def photo_sums(values):
+        """Sums over each photo's (contiguous) entries in the order of Q."""
+        out = np.zeros(3 * n_photos)
+        out[q_has] = np.add.reduceat(values, q_start)
+        return out
+
+    def weight_sums():
+        """The sums per point and per photo that only change with the weights:
+        sum w log c and sum w."""
+        np.take(w, q_order, out=wq, mode="clip")
+        return (np.bincount(p_row, np.multiply(w, logc, out=buf), 3 * n_pts),
+                np.maximum(np.bincount(p_row, w, 3 * n_pts), 1e-12),
+                photo_sums(np.multiply(wq, logc_q, out=buf)), photo_sums(wq))
+
+    wlogc_pt, w_pt, wlogc_ph, den = weight_sums()
+    a = np.zeros((3, n_photos))
     for it in range(iterations):
-        # true colour of each point given the gains
-        r = sums(point3, w * (a[photo] + logc), n_pts) / np.maximum(
-            sums(point3, w, n_pts), 1e-12)
-        # gains given the true colours
-        num = sums(photo3, w * (r[point] - logc), n_photos)
-        den = sums(photo3, w, n_photos)
-        a = np.where(den > 0, num / np.maximum(den, 1e-12), 0.0)
-        a[has] -= a[has].mean(axis=0)
-        if it % 5 == 4:  # Huber reweighting
-            res = np.abs(a[photo] + logc - r[point])
-            w = np.where(res <= huber, 1.0, huber / np.maximum(res, 1e-12))
-    gains = np.exp(a)
+        # true colour of each point given the gains: sum w (a + log c) / sum w
+        r = (P @ a.ravel() + wlogc_pt) / w_pt
+        # gains given the true colours: sum w (r - log c) / sum w
+        num = Q @ r - wlogc_ph
+        a = np.where(den > 0, num / np.maximum(den, 1e-12), 0.0).reshape(3, n_photos)
+        a[:, has] -= a[:, has].mean(axis=1, keepdims=True)
+        if it % 5 == 4:  # Huber reweighting: w = 1 for |res| <= huber, else huber / |res|
+            res = np.take(a.ravel(), p_col, out=w, mode="clip")
+            res += logc
+            res -= np.take(r, p_row, out=buf, mode="clip")
+            np.abs(res, out=res)
+            np.maximum(res, 1e-12, out=res)
+            np.divide(huber, res, out=res)
+            np.minimum(res, 1.0, out=w)
+            wlogc_pt, w_pt, wlogc_ph, den = weight_sums()
+    gains = np.exp(a.T)
     return np.clip(gains, *limits)
