@@ -347,3 +347,27 @@ def test_atomic_encode_png_uses_it():
     data = atomic.encode_png(image)
     assert data == png.encode_png(image)
     assert_decodes_to(data, image)
+
+
+@pytest.mark.parametrize("compressor", ["isal", "zlib"])
+def test_either_deflate_gives_the_same_pixels(monkeypatch, compressor):
+    """ISA-L (the default when installed) and zlib (GLTEX_PNG_DEFLATE=zlib) both write
+    PNGs that PIL decodes to the input; bands made by one are not reused for the other."""
+    if compressor == "isal":
+        pytest.importorskip("isal")
+        monkeypatch.delenv("GLTEX_PNG_DEFLATE", raising=False)
+    else:
+        monkeypatch.setenv("GLTEX_PNG_DEFLATE", "zlib")
+    assert png.deflate_module().__name__.endswith(compressor + "_zlib" if compressor == "isal"
+                                                  else "zlib")
+    rng = np.random.default_rng(11)
+    image = rng.integers(0, 256, (300, 200, 4), dtype=np.uint8)
+    image[:150] = image[:150] // 16  # compressible half
+    data = png.encode_png(image, band_rows=16)
+    np.testing.assert_array_equal(decode_pil(data), image)
+    before = png.stats()["bands_reused"]
+    monkeypatch.setenv("GLTEX_PNG_DEFLATE", "zlib" if compressor == "isal" else "isal")
+    other = png.encode_png(image, band_rows=16)
+    np.testing.assert_array_equal(decode_pil(other), image)
+    if png._isal is not None:
+        assert png.stats()["bands_reused"] == before  # the other compressor's key

@@ -17,10 +17,13 @@ How it is fast:
   (:func:`adler32_combine`). Each segment is stored as its own IDAT chunk (the header and the
   trailer in two tiny IDAT chunks of their own), so a band's chunk, CRC included, is a
   self-contained unit that can be reused.
-* Bands are hashed, filtered and compressed in a thread pool (blake2b, numpy and zlib release
-  the GIL on large buffers).
+* Deflate is Intel ISA-L's (``isal.isal_zlib``, level 1: about 4x faster than zlib level 1 on
+  texture pages, with slightly smaller output) when the ``isal`` package is installed, else
+  zlib; ``GLTEX_PNG_DEFLATE=zlib`` forces zlib. Both write standard deflate streams.
+* Bands are hashed, filtered and compressed in a thread pool (blake2b, numpy and the
+  compressor release the GIL on large buffers).
 * A process-wide LRU cache, bounded by bytes, maps a band's key -- blake2b of (format version,
-  width, channels, filter, level, the band's raw rows and the row above it, which the Up filter
+  compressor, width, channels, filter, level, the band's raw rows and the row above it, which the Up filter
   reads) -- to its finished IDAT chunk and Adler-32. Re-encoding a page whose rows mostly did
   not change recompresses only the bands that did (and the band below a changed last row of a
   band, whose first row is filtered against it).
@@ -42,6 +45,11 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+try:  # Intel ISA-L deflate: the same zlib API, several times faster at low levels
+    from isal import isal_zlib as _isal
+except ImportError:  # pragma: no cover - isal is a dependency; platforms without a wheel
+    _isal = None
+
 __all__ = [
     "encode_png", "adler32_combine", "band_rows_for", "stats", "reset_stats",
     "set_cache_limit", "cache_limit", "cache_size", "clear_cache",
@@ -53,6 +61,14 @@ BAND_ROWS = 64             # rows per band (at least; see band_rows_for)
 MIN_BAND_BYTES = 64 << 10  # narrow images get taller bands so per-band overhead stays small
 MAX_THREADS = 8
 _FORMAT = b"gltex-png-1"   # part of every cache key: change it if the band encoding changes
+
+
+def deflate_module():
+    """The module that compresses bands: isal.isal_zlib, or zlib when isal is missing or
+    ``GLTEX_PNG_DEFLATE=zlib``."""
+    if _isal is not None and os.environ.get("GLTEX_PNG_DEFLATE", "").lower() != "zlib":
+        return _isal
+    return zlib
 
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _FINAL_BLOCK = b"\x03\x00"  # empty final fixed-Huffman block; follows a byte-aligned flush
@@ -241,10 +257,11 @@ def _encode_band(rows: np.ndarray, r0: int, r1: int, prefix: bytes, level: int,
         filtered[0, 1:] = rows[0]
         np.subtract(rows[1:r1], rows[0:r1 - 1], out=filtered[1:, 1:])
     data = filtered.data
-    comp = zlib.compressobj(level, zlib.DEFLATED, -15)
-    segment = comp.compress(data) + comp.flush(zlib.Z_FULL_FLUSH)
+    deflate = deflate_module()
+    comp = deflate.compressobj(min(level, 3) if deflate is _isal else level, deflate.DEFLATED, -15)
+    segment = comp.compress(data) + comp.flush(deflate.Z_FULL_FLUSH)
     chunk = _chunk(b"IDAT", segment)
-    adler = zlib.adler32(data)
+    adler = deflate.adler32(data)
     if key is not None:
         _cache_put(key, (chunk, adler))
     return chunk, adler, filtered.size
@@ -268,7 +285,8 @@ def encode_png(image: np.ndarray, *, band_rows: int | None = None, level: int = 
     if band < 1:
         raise ValueError(f"band_rows must be >= 1, got {band_rows}")
     bounds = [(r, min(r + band, height)) for r in range(0, height, band)]
-    prefix = b"%s|%d|%d|%d|%d|" % (_FORMAT, width, channels, FILTER_UP, level)
+    prefix = b"%s|%s|%d|%d|%d|%d|" % (_FORMAT, deflate_module().__name__.encode(), width,
+                                      channels, FILTER_UP, level)
     use_cache = _cache_limit > 0
 
     def work(b):
