@@ -41,8 +41,11 @@ def preview_texture(texture: np.ndarray, limit: int) -> np.ndarray:
     """A texture page (h, w, 4) uint8 for previews: unseen texels (alpha < 128) grey, and
     reduced by an integer factor (area averaging) until neither side exceeds ``limit``
     texels (UVs are page fractions, so they stay valid)."""
-    t = texture.copy()
-    t[t[..., 3] < 128, :3] = UNSEEN_GREY
+    texels = np.ascontiguousarray(texture).view(np.uint32)[..., 0]  # R | G<<8 | B<<16 | A<<24
+    grey = np.uint32(UNSEEN_GREY[0] | UNSEEN_GREY[1] << 8 | UNSEEN_GREY[2] << 16)
+    # alpha < 128 exactly when the 32-bit texel is below 128 << 24
+    t = np.where(texels < np.uint32(128 << 24), (texels & np.uint32(0xFF000000)) | grey, texels)
+    t = t.view(np.uint8).reshape(texture.shape)
     h, w = t.shape[:2]
     factor = -(-max(h, w) // max(1, limit))  # ceil
     if factor > 1:

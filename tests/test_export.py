@@ -436,3 +436,22 @@ def test_write_outputs_encodes_each_texture_once(tmp_path, monkeypatch):
     calls.clear()
     export_model(model, tmp_path / "again", ["obj", "dae"])
     assert len(calls) == 2 * len(atomic.used_textures(model))
+
+
+def test_preview_texture_greys_unseen_texels_then_area_averages():
+    """Preview pages: texels with alpha < 128 become UNSEEN_GREY (RGB, alpha kept), then
+    the page is reduced by the smallest integer factor that fits ``limit`` (block means)."""
+    from gltex.thumbnail import UNSEEN_GREY, preview_texture
+
+    rng = np.random.default_rng(2)
+    page = rng.integers(0, 256, (64, 48, 4), dtype=np.uint8)
+    alpha = page[..., 3]
+    expected = page.astype(np.float64)
+    expected[alpha < 128, :3] = UNSEEN_GREY
+    same = preview_texture(page, 64)
+    np.testing.assert_array_equal(same, expected.astype(np.uint8))
+    assert np.shares_memory(same, page) is False
+    small = preview_texture(page, 20)  # factor ceil(64 / 20) = 4: 16 x 12
+    assert small.shape == (16, 12, 4)
+    blocks = expected.reshape(16, 4, 12, 4, 4).mean(axis=(1, 3))
+    assert np.abs(small.astype(np.float64) - blocks).max() <= 0.5 + 1e-9
