@@ -79,11 +79,14 @@ def pair_pixel_areas(cameras: list[Camera], vertices: np.ndarray, faces: np.ndar
 def data_costs(vis: Visibility, centroid_obs: ColourObservations | None, gains: np.ndarray,
                *, cameras: list[Camera] | None = None, vertices: np.ndarray | None = None,
                faces: np.ndarray | None = None, consistency: float = 1.0,
-               occlusion: float = 1.0, tau: float = 40.0) -> sp.csr_matrix:
+               occlusion: float = 1.0, tau: float = 40.0,
+               deviation: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+               ) -> sp.csr_matrix:
     """(n_faces, n_images) sparse data term D (only feasible entries stored, + 1e-3 so
     that stored zeros stay stored). With cameras/vertices/faces, a photo that sees only
     part of a triangle (the rest hidden by other geometry) pays ``occlusion`` times the
-    hidden fraction, so triangles take photos that see them whole."""
+    hidden fraction, so triangles take photos that see them whole. ``deviation``: the
+    result of ``colour_deviation(centroid_obs, gains, ...)`` if the caller has it."""
     counts = vis.pixel_counts.T.tocsr().astype(np.float64)  # faces x images
     qmax = counts.max(axis=1).toarray().ravel()
     coo = counts.tocoo()
@@ -94,7 +97,8 @@ def data_costs(vis: Visibility, centroid_obs: ColourObservations | None, gains: 
         seen = np.clip(q / np.maximum(area, 1.0), 0.0, 1.0)
         cost = cost + occlusion * np.where(area >= 4.0, 1.0 - seen, 0.0)
     if centroid_obs is not None and centroid_obs.photo and consistency > 0:
-        ph, fc, dev = colour_deviation(centroid_obs, gains, vis.n_faces)
+        ph, fc, dev = (deviation if deviation is not None
+                       else colour_deviation(centroid_obs, gains, vis.n_faces))
         colour = np.full(len(face), 0.5)  # unknown where the centroid itself is hidden
         key_obs = fc.astype(np.int64) * vis.n_images + ph  # ascending (colour_deviation)
         key = face.astype(np.int64) * vis.n_images + img
@@ -127,13 +131,17 @@ def colour_deviation(obs: ColourObservations, gains: np.ndarray, n_faces: int
 
 
 def suspect_photos(centroid_obs: ColourObservations, gains: np.ndarray, n_faces: int,
-                   n_photos: int, *, tau: float = 40.0, min_views: int = 3) -> sp.csr_matrix:
+                   n_photos: int, *, tau: float = 40.0, min_views: int = 3,
+                   deviation: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+                   ) -> sp.csr_matrix:
     """(n_faces, n_photos) sparse bool: photos whose colour of a triangle disagrees with
     the median of at least ``min_views`` photos by more than ``tau`` (an object in front
-    of the surface that the model does not have, such as a tree)."""
+    of the surface that the model does not have, such as a tree). ``deviation``: the
+    result of ``colour_deviation(centroid_obs, gains, n_faces)`` if the caller has it."""
     if not centroid_obs.photo:
         return sp.csr_matrix((n_faces, n_photos), dtype=bool)
-    ph, fc, dev = colour_deviation(centroid_obs, gains, n_faces)
+    ph, fc, dev = (deviation if deviation is not None
+                   else colour_deviation(centroid_obs, gains, n_faces))
     pts = np.concatenate(centroid_obs.point)
     views = np.zeros(n_faces, np.int64)
     np.maximum.at(views, centroid_obs.point_face[pts],
@@ -148,9 +156,20 @@ def _median_per_group(group: np.ndarray, values: np.ndarray, n_groups: int) -> n
     out = np.zeros((n_groups, values.shape[1]))
     counts = np.bincount(group, minlength=n_groups)
     start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    # sorting complex numbers group + i * value (by real part, then imaginary) gives the
+    # values of each group in ascending order, as lexsort((value, group)) does, in about
+    # half the time; the order of equal values may differ, which matters only for -0.0
+    # next to 0.0, and NaN would sort out of its group: lexsort for those
+    by_complex = (n_groups < 2 ** 53 and np.all(np.isfinite(values))
+                  and not np.any((values == 0) & np.signbit(values)))
+    key = np.empty(len(group), np.complex128)
+    key.real = group
     for c in range(values.shape[1]):
-        order = np.lexsort((values[:, c], group))
-        v = values[order, c]
+        if by_complex:
+            key.imag = values[:, c]
+            v = np.sort(key).imag
+        else:
+            v = values[np.lexsort((values[:, c], group)), c]
         lo = start + (counts - 1) // 2
         hi = start + counts // 2
         ok = counts > 0
@@ -170,29 +189,57 @@ def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
     labels = np.full(n, -1, np.int64)
     if not dense_ok.any():
         return labels, []
-    score = costs.copy()
-    score.data = INFEASIBLE - score.data  # largest score = cheapest stored (feasible) entry
-    labels[dense_ok] = np.asarray(score[dense_ok].argmax(axis=1)).ravel()
+    c = costs.tocsr(copy=True)
+    c.sum_duplicates()  # canonical: sorted column indices, one entry per (face, photo)
+    score = INFEASIBLE - c.data  # largest score = cheapest stored (feasible) entry
+    row = np.repeat(np.arange(n), np.diff(c.indptr))
+    if c.nnz == costs.nnz and np.all(score > 0):
+        # row-wise argmax of the sparse score (first maximum in column order, as
+        # scipy's): the rows' maxima, then the first entry of each row that reaches it
+        rmax = np.maximum.reduceat(score, c.indptr[:-1][dense_ok])
+        at = np.nonzero(score == np.repeat(rmax, np.diff(c.indptr)[dense_ok]))[0]
+        first = np.r_[True, row[at][1:] != row[at][:-1]]
+        labels[dense_ok] = c.indices[at[first]]
+    else:  # duplicates, or implicit zeros that could win the argmax: leave it to scipy
+        s = costs.copy()
+        s.data = INFEASIBLE - s.data
+        labels[dense_ok] = np.asarray(s[dense_ok].argmax(axis=1)).ravel()
+    # D(f, l) lookups by key f * n_labels + l (ascending in canonical CSR order)
+    key = row * n_labels + c.indices
+    by_photo = c.tocsc()
 
     def unary(label_per_face: np.ndarray) -> np.ndarray:
+        """D(f, label_per_face[f]) per face, INFEASIBLE where not stored (or label -1)."""
         out = np.full(n, INFEASIBLE)
-        ok = label_per_face >= 0
-        vals = np.asarray(costs[np.nonzero(ok)[0], label_per_face[ok]]).ravel()
-        vals[vals == 0] = INFEASIBLE  # not stored: infeasible
-        out[ok] = vals
+        ok = np.nonzero(label_per_face >= 0)[0]
+        if len(key) and ok.size:
+            q = ok * n_labels + label_per_face[ok]
+            pos = np.minimum(np.searchsorted(key, q), len(key) - 1)
+            hit = key[pos] == q
+            out[ok[hit]] = c.data[pos[hit]]
+        out[out == 0] = INFEASIBLE  # stored zero: infeasible
         return out
 
-    def energy(lab):
-        u = unary(lab)[dense_ok].sum()
-        a, b = edges[:, 0], edges[:, 1]
-        return float(u + smoothness * np.count_nonzero(lab[a] != lab[b]))
+    def unary_alpha(alpha: int) -> np.ndarray:
+        """unary(np.where(dense_ok, alpha, -1)), read from column alpha."""
+        out = np.full(n, INFEASIBLE)
+        lo, hi = by_photo.indptr[alpha], by_photo.indptr[alpha + 1]
+        out[by_photo.indices[lo:hi]] = by_photo.data[lo:hi]
+        out[out == 0] = INFEASIBLE
+        return out
 
-    history = [energy(labels)]
     a, b = edges[:, 0], edges[:, 1]
+
+    def energy(lab, u):
+        """Energy of labelling ``lab`` with unary(lab) = ``u``."""
+        return float(u[dense_ok].sum() + smoothness * np.count_nonzero(lab[a] != lab[b]))
+
+    u_cur = unary(labels)
+    history = [energy(labels, u_cur)]
     for _ in range(cycles):
         for alpha in range(n_labels):
-            e0 = unary(labels)
-            e1 = unary(np.where(dense_ok, alpha, -1))
+            e0 = u_cur
+            e1 = unary_alpha(alpha)
             if not np.any(e1 < INFEASIBLE):
                 continue
             g = maxflow.Graph[float]()
@@ -221,20 +268,25 @@ def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
             g.maxflow()
             switch = g.get_grid_segments(nodes) & (e1 < INFEASIBLE)
             new = np.where(switch & dense_ok, alpha, labels)
-            if energy(new) <= history[-1] + 1e-9:
-                labels = new
-                history.append(energy(labels))
+            # unary(new): faces that switched now cost D(f, alpha) = e1
+            u_new = np.where(new != labels, e1, u_cur)
+            e_new = energy(new, u_new)
+            if e_new <= history[-1] + 1e-9:
+                labels, u_cur = new, u_new
+                history.append(e_new)
     return labels, history
 
 
 def choose_photos(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
                   faces: np.ndarray, *, mesh: Mesh, gains: np.ndarray,
-                  centroid_obs: ColourObservations | None = None, smoothness: float = 1.0):
-    """The MRF choice of one photo per triangle: (labels (m,), energies, face edges)."""
+                  centroid_obs: ColourObservations | None = None, smoothness: float = 1.0,
+                  deviation: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None):
+    """The MRF choice of one photo per triangle: (labels (m,), energies, face edges).
+    ``deviation``: ``colour_deviation(centroid_obs, gains, ...)`` if already computed."""
     if smoothness < 0:
         raise InputError(f"smoothness must be >= 0, got {smoothness}")
     costs = data_costs(vis, centroid_obs, gains, cameras=cameras, vertices=vertices,
-                       faces=faces)
+                       faces=faces, deviation=deviation)
     edges = face_adjacency(mesh)
     labels, history = alpha_expansion(costs, edges, smoothness)
     return labels, history, edges

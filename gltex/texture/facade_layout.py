@@ -87,37 +87,45 @@ def facade_photo_gsd(vis: Visibility, cameras: list[Camera], vertices: np.ndarra
 def triangle_candidates(vis: Visibility, faces_of: np.ndarray, fallback: tuple[int, ...],
                         suspect: sp.csr_matrix | None = None,
                         max_candidates: int = MAX_SAMPLES,
-                        allowed: set[int] | None = None) -> list[tuple[int, ...]]:
+                        allowed: set[int] | None = None, *,
+                        counts_by_face: sp.csr_matrix | None = None
+                        ) -> list[tuple[int, ...]]:
     """Candidate photos of each triangle: the ``max_candidates`` photos of ``allowed``
     (the façade's photo set) that see it with the most pixels, leaving out photos flagged
     in ``suspect`` (faces x photos: their colour of the triangle disagrees with the other
-    photos) unless no other photo sees it. Triangles no photo sees get ``fallback``."""
-    counts = vis.pixel_counts.T.tocsr()[faces_of]
-    sus = suspect[faces_of].tocsr() if suspect is not None else None
-    # rows read straight from the CSR arrays (getrow per triangle costs more than the rest)
-    indptr, indices, data = counts.indptr, counts.indices, counts.data
-    out = []
-    for k in range(len(faces_of)):
-        lo, hi = indptr[k], indptr[k + 1]
-        if hi == lo:
-            out.append(fallback)
-            continue
-        photos, score = indices[lo:hi], data[lo:hi]
-        if allowed is not None:
-            keep = np.fromiter((int(i) in allowed for i in photos), bool, hi - lo)
-            if not keep.any():
-                out.append(fallback)
-                continue
-            photos, score = photos[keep], score[keep]
-        if sus is not None:
-            flagged = set(sus.indices[sus.indptr[k]:sus.indptr[k + 1]].tolist())
-            if flagged:
-                good = np.fromiter((int(i) not in flagged for i in photos), bool, len(photos))
-                if good.any():
-                    photos, score = photos[good], score[good]
-        order = np.argsort(-score, kind="stable")[:max_candidates]
-        out.append(tuple(sorted(int(i) for i in photos[order])))
-    return out
+    photos) unless no other photo sees it. Triangles no photo sees get ``fallback``.
+    ``counts_by_face``: ``vis.pixel_counts.T.tocsr()`` if the caller already has it."""
+    if counts_by_face is None:
+        counts_by_face = vis.pixel_counts.T.tocsr()
+    counts = counts_by_face[faces_of]
+    n = len(faces_of)
+    # every stored (triangle, photo) entry at once, in CSR order (row k = faces_of[k])
+    row = np.repeat(np.arange(n, dtype=np.int64), np.diff(counts.indptr))
+    photos, score = counts.indices, counts.data
+    if allowed is None:
+        keep = np.ones(len(photos), bool)
+    else:
+        keep = np.isin(photos, np.fromiter(allowed, np.int64, len(allowed)))
+    if suspect is not None:
+        sus = suspect[faces_of].tocsr()
+        sus_row = np.repeat(np.arange(n, dtype=np.int64), np.diff(sus.indptr))
+        width = max(counts.shape[1], sus.shape[1])  # (row, photo) keys row * width + photo
+        flagged = keep & np.isin(row * width + photos, sus_row * width + sus.indices)
+        # flagged photos are dropped only where the triangle keeps some unflagged one
+        has_good = np.bincount(row[keep & ~flagged], minlength=n) > 0
+        keep &= ~(flagged & has_good[row])
+    sel = np.nonzero(keep)[0]
+    # per triangle, most pixels first (ties: CSR order, as a stable sort), then the first
+    # max_candidates of each
+    sel = sel[np.lexsort((-score[sel], row[sel]))]
+    r = row[sel]
+    first = np.searchsorted(r, r)  # index in sel of the triangle's first entry
+    sel = sel[np.arange(len(sel)) - first < max_candidates]
+    sel = sel[np.lexsort((photos[sel], row[sel]))]  # each tuple in ascending photo order
+    bounds = np.searchsorted(row[sel], np.arange(n + 1))
+    ph = photos[sel].tolist()
+    return [tuple(ph[bounds[k]:bounds[k + 1]]) if bounds[k + 1] > bounds[k] else fallback
+            for k in range(n)]
 
 
 def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camera],
@@ -170,6 +178,7 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
     dims = np.maximum(dims, 1 + 2 * PAD)
     placed, page_sizes = pack_shelves(dims, page_size)
     textures, face_l, page_l, texel_l, cand_l, group_l = [], [], [], [], [], []
+    counts_by_face = vis.pixel_counts.T.tocsr()  # shared by every façade's candidates
     uvs = np.full((len(faces), 3, 2), np.nan)
     for (f, cand, g, best), p in zip(placements_in, placed):
         fi = f.face_indices
@@ -190,7 +199,8 @@ def layout_facades(seg: FacadeSegmentation, vis: Visibility, cameras: list[Camer
             a, n = np.unique(a[a >= 0], return_counts=True)
             allowed += [int(x) for x in a[np.argsort(-n, kind="stable")] if x not in cand]
         allowed = set(allowed[:max(max_photos_per_facade, len(cand))])
-        tri_cand = triangle_candidates(vis, fi, cand, suspect, max_candidates, allowed)
+        tri_cand = triangle_candidates(vis, fi, cand, suspect, max_candidates, allowed,
+                                       counts_by_face=counts_by_face)
         if anchor is not None:
             for k, f_idx in enumerate(fi):
                 a = int(anchor[f_idx])

@@ -142,14 +142,18 @@ def plan_layout(scene: Scene, seg: FacadeSegmentation, vis, gains: np.ndarray,
     vertices, faces = mesh.vertices, mesh.faces
     extra = {}
     if options.mode == "facade":
-        from gltex.texture.atlas import choose_photos, suspect_photos
+        from gltex.texture.atlas import choose_photos, colour_deviation, suspect_photos
 
-        suspect = suspect_photos(centroid_obs, gains, len(faces), len(cameras))
+        # the photo-consistency deviations, shared by the suspects and the anchors' MRF
+        deviation = (colour_deviation(centroid_obs, gains, len(faces))
+                     if centroid_obs.photo else None)
+        suspect = suspect_photos(centroid_obs, gains, len(faces), len(cameras),
+                                 deviation=deviation)
         anchor = None
         if options.robust:
             anchor, _, _ = choose_photos(vis, cameras, vertices, faces, mesh=mesh, gains=gains,
                                          centroid_obs=centroid_obs,
-                                         smoothness=options.smoothness)
+                                         smoothness=options.smoothness, deviation=deviation)
         layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
                                              gsd=options.gsd, page_size=options.page_size,
                                              max_texels=options.max_texels, suspect=suspect,
