@@ -118,6 +118,25 @@ def test_retexture_after_five_poses_matches_full_run(runs):
     assert set(res.report["resident"]["cameras_rerendered"]) == names
 
 
+def test_retexture_without_gains_equals_full_run_texel_for_texel(runs, gl):
+    """With the gains fixed (no colour adjustment) nothing is scaled: the resampled
+    triangles are drawn at their own places in pages of the layout's size, so they
+    rasterise as in a full run, and hole filling is redone where it can change; the
+    re-texture then equals a full run exactly."""
+    options = TextureOptions(gsd=0.04, colour_adjust=False)
+    scene, first, true = runs["scene"], runs["first"], runs["true"]
+    with ResidentScene(scene, options, gl=gl) as resident:
+        resident.texture()
+        resident.update_poses({first.name: true[first.name]})
+        res = resident.retexture()
+        ref = texture_scene(resident.scene, options, gl=gl)
+    info = res.report["resident"]
+    assert info["rects_retextured_partly"] and info["rects_reused"]
+    assert len(res.model.textures) == len(ref.model.textures)
+    for a, b in zip(res.model.textures, ref.model.textures):
+        np.testing.assert_array_equal(a, b)
+
+
 def test_only_facades_the_moved_camera_sees_are_retextured(runs):
     """Façades the moved camera does not see are re-textured only where the full run's
     layout changed for them (anchors / candidates: the MRF photo choice and the colour
@@ -413,18 +432,3 @@ def test_dirty_windows_cluster_and_tile():
     assert len(wins) > 1
     assert sorted(i for _, t in wins for i in t.tolist()) == list(range(30))
     assert sum((x1 - x0) * (y1 - y0) for (x0, y0, x1, y1), _ in wins) < 0.5 * 900 ** 2
-
-
-def test_resampling_windows_are_packed_apart():
-    from gltex.texture.resident import _pack
-
-    rng = np.random.default_rng(5)
-    sizes = [tuple(int(v) for v in rng.integers(1, 1500, 2)) for _ in range(40)]
-    spots, pages = _pack(sizes, 2048)
-    for k, (pg, x, y) in enumerate(spots):
-        w, h = sizes[k]
-        assert x + w <= pages[pg][0] <= 2048 and y + h <= pages[pg][1] <= 2048
-        for j in range(k):
-            pj, xj, yj = spots[j]
-            wj, hj = sizes[j]
-            assert pj != pg or x >= xj + wj or xj >= x + w or y >= yj + hj or yj >= y + h

@@ -114,8 +114,12 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
                    faces: np.ndarray, normals: np.ndarray, cameras: Sequence[Camera],
                    layers: PhotoLayers, *, origin: np.ndarray, gains: np.ndarray,
                    ref_res: float, options: ResampleOptions = ResampleOptions(),
-                   progress: ProgressFn = silent) -> list[PageResult]:
-    """Render every page of ``layout``; returns one PageResult per page."""
+                   progress: ProgressFn = silent,
+                   regions: list[list[tuple[int, int, int, int]]] | None = None
+                   ) -> list[PageResult] | list[list[PageResult]]:
+    """Render every page of ``layout``; returns one PageResult per page, or with
+    ``regions`` (per page, (x0, y0, x1, y1) texel windows, exclusive ends) one list per
+    page of PageResults of just those windows (only they are read back)."""
     ctx = gl.ctx
     capacity = layers.capacity
     prog = gl.program("resample.vert", "resample.frag",
@@ -177,14 +181,27 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
             vao.render(moderngl.TRIANGLES)
             vao.release()
             vbo.release()
-        out_c = np.frombuffer(fbo.read(attachment=0, components=4), np.uint8).reshape(ph, pw, 4)
-        out_i = np.frombuffer(fbo.read(attachment=1, components=4), np.uint8).reshape(ph, pw, 4)
-        results.append(PageResult(out_c.copy(), out_i.copy()))
+        if regions is None:
+            results.append(_read(fbo, (0, 0, pw, ph)))
+        else:
+            results.append([_read(fbo, r) for r in regions[page_index]])
         fbo.release()
         color.release()
         info.release()
         progress("resample pages", page_index + 1, len(layout.page_sizes))
     return results
+
+
+def _read(fbo, window: tuple[int, int, int, int]) -> PageResult:
+    """The colour and info texels of ``window`` (x0, y0, x1, y1) of a page framebuffer
+    (framebuffer row r = texel row r)."""
+    x0, y0, x1, y1 = window
+    w, h = x1 - x0, y1 - y0
+    out = []
+    for attachment in (0, 1):
+        data = fbo.read(viewport=(x0, y0, w, h), attachment=attachment, components=4)
+        out.append(np.frombuffer(data, np.uint8).reshape(h, w, 4).copy())
+    return PageResult(*out)
 
 
 def _pack_layers(layers: list[int]) -> tuple[int, int]:

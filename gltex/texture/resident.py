@@ -15,7 +15,8 @@ its raw resampling output, its filled texels and what they were made from
    inputs changed (candidate photos, anchor photo, a moved candidate photo -- before or
    after the update, both are compared --, a gain that moved apart from the others by
    more than ``gain_tolerance``), in windows around clusters of them (sparse clusters
-   split into tiles) packed into a few scratch pages, and redoes hole filling where it
+   split into tiles), drawn at their own places in pages as large as the layout's (so
+   they rasterise exactly as in a full run), and redoes hole filling where it
    can differ from the old one (``refill_changed``: exact nearest-colour and hole
    classification over the rectangle, small-hole clusters inpainted again only where
    their inputs changed); or resamples it whole when its size, triangles or texel
@@ -23,8 +24,7 @@ its raw resampling output, its filled texels and what they were made from
    ``fill_rect``).
 
 The result equals a full ``texture_scene`` run with the same poses up to the gain
-tolerance and 8-bit rounding of scaled texels, and float rounding at the edges of
-resampled triangles (drawn in a page of their own). ``texture()`` is a full run and
+tolerance and 8-bit rounding of scaled texels. ``texture()`` is a full run and
 gives exactly ``texture_scene``'s model.
 
 Not thread-safe: use a ResidentScene from the thread that owns the GL context.
@@ -84,34 +84,6 @@ def _rect_key(p) -> tuple:
     if hasattr(p, "facade_id"):
         return ("facade", int(p.facade_id))
     return ("chart", int(p.photo), np.asarray(p.faces).tobytes())
-
-
-_PACK_GAP = 2  # texels between packed resampling windows
-
-
-def _pack(sizes: list[tuple[int, int]], max_width: int
-          ) -> tuple[list[tuple[int, int, int]], list[tuple[int, int]]]:
-    """Shelf packing of (width, height) windows into pages at most ``max_width`` wide
-    and tall: ((page, x, y) per window, page sizes)."""
-    order = sorted(range(len(sizes)), key=lambda k: (-sizes[k][1], -sizes[k][0]))
-    spots: list = [None] * len(sizes)
-    pages: list[list[int]] = []  # [width used, height used] per page
-    page = x = y = shelf = 0
-    for k in order:
-        w, h = sizes[k]
-        if not pages:
-            pages.append([0, 0])
-        if x + w > max_width:             # next shelf
-            x, y, shelf = 0, y + shelf + _PACK_GAP, 0
-        if y + h > max_width:             # next page
-            pages.append([0, 0])
-            page, x, y, shelf = page + 1, 0, 0, 0
-        spots[k] = (page, x, y)
-        pages[page][0] = max(pages[page][0], x + w)
-        pages[page][1] = max(pages[page][1], y + h)
-        x += w + _PACK_GAP
-        shelf = max(shelf, h)
-    return spots, [(max(1, w), max(1, h)) for w, h in pages]
 
 
 class ResidentScene:
@@ -498,34 +470,32 @@ class ResidentScene:
         return static, texel, cand, primary, versions
 
     def _resample(self, plan, jobs, gains, ref_res, layers, progress):
-        """Resample each job's triangles in a window of its own (the job's window, packed
-        with the others into a few scratch pages, apart by ``_PACK_GAP`` texels);
-        returns (color, info) per job."""
+        """Resample each job's triangles at their own place in a page as large as theirs
+        (so they rasterise and interpolate exactly as in a full run) and read back each
+        job's window; returns (color, info) per job."""
         if not jobs:
             return []
         lay = plan.layout
-        sizes = [(x1 - x0, y1 - y0) for _, (x0, y0, x1, y1), _ in jobs]
-        spots, page_sizes = _pack(sizes, max(self.options.page_size,
-                                             max(w for w, _ in sizes)))
-        rows_l, page_l, texel_l = [], [], []
-        for (p, (x0, y0, _, _), rows), (pg, px, py) in zip(jobs, spots):
-            rows_l.append(rows)
-            page_l.append(np.full(len(rows), pg, np.int32))
-            texel_l.append(lay.texel[rows] - np.array([p.x + x0 - px, p.y + y0 - py],
-                                                      np.float64))
-        rows = np.concatenate(rows_l)
-        sub = PageLayout(page_sizes, lay.face[rows], np.concatenate(page_l),
-                         np.concatenate(texel_l),
-                         [lay.candidates[r] for r in rows.tolist()],
+        pages = sorted({p.page for p, _, _ in jobs})
+        sub_page = {pg: k for k, pg in enumerate(pages)}
+        rows = np.unique(np.concatenate([r for _, _, r in jobs]))
+        regions: list[list] = [[] for _ in pages]
+        where = []  # (sub page, index in its regions) per job
+        for p, (x0, y0, x1, y1), _ in jobs:
+            k = sub_page[p.page]
+            where.append((k, len(regions[k])))
+            regions[k].append((p.x + x0, p.y + y0, p.x + x1, p.y + y1))
+        sub = PageLayout([lay.page_sizes[pg] for pg in pages], lay.face[rows],
+                         np.array([sub_page[int(pg)] for pg in lay.page[rows]], np.int32),
+                         lay.texel[rows], [lay.candidates[r] for r in rows.tolist()],
                          None if lay.primary is None else lay.primary[rows],
                          None if lay.group is None else lay.group[rows])
         mesh = self._scene.mesh
-        pages = resample_pages(self.gl, sub, self._vertices, self._faces, mesh.face_normals,
-                               self._cameras, layers, origin=self._scene.origin, gains=gains,
-                               ref_res=ref_res, options=plan.resample_options,
-                               progress=progress)
-        return [(pages[pg].color[py:py + h, px:px + w], pages[pg].info[py:py + h, px:px + w])
-                for (pg, px, py), (w, h) in zip(spots, sizes)]
+        out = resample_pages(self.gl, sub, self._vertices, self._faces, mesh.face_normals,
+                             self._cameras, layers, origin=self._scene.origin, gains=gains,
+                             ref_res=ref_res, options=plan.resample_options,
+                             progress=progress, regions=regions)
+        return [(out[k][j].color, out[k][j].info) for k, j in where]
 
     # --- memory ------------------------------------------------------------------------
 
