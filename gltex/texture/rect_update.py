@@ -30,7 +30,7 @@ import numpy as np
 
 from gltex.texture.holes import (ALPHA_MASK, BAND, INPAINT_RADIUS, LARGE, RGB_MASK, SEEN,
                                  SMALL, FillStats, HoleMap, fill_rect, fill_rect_mapped,
-                                 hole_map, rgb32, texels32)
+                                 hole_map, rgb32, texels32, update_hole_map)
 from gltex.texture.threads import thread_pool
 
 MAX_APPROX_STEPS = 2
@@ -355,21 +355,23 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
             return None
     old_kind = old_map.kind
     # the footprint and the seen texels can only have changed inside the windows
-    seen_changed = False
+    changed = []  # flat indices of texels whose seen state flipped
     for x0, y0, x1, y1 in (windows if windows is not None else [(0, 0, w, h)]):
         k = old_kind[y0:y1, x0:x1]
         inside = raw_info[y0:y1, x0:x1, 2] > 127
         if not np.array_equal(inside, k >= SEEN):
             return None
-        if not seen_changed:
-            seen_changed = not np.array_equal(inside & (raw_color[y0:y1, x0:x1, 3] > 0),
-                                              k == SEEN)
-    if seen_changed:
+        ys, xs = np.nonzero((inside & (raw_color[y0:y1, x0:x1, 3] > 0)) != (k == SEEN))
+        if ys.size:
+            changed.append((ys + y0) * w + (xs + x0))
+    if changed:
         inside = old_kind >= SEEN
         seen = inside & (raw_color[..., 3] > 0)
         if not seen.any():
             return None
-        new_map = hole_map(inside, seen, max_hole, pad, band=old_kind == BAND)
+        new_map = update_hole_map(old_map, seen, np.unique(np.concatenate(changed)))
+        if new_map is None:  # the change reaches far: classify the whole rectangle
+            new_map = hole_map(inside, seen, max_hole, pad, band=old_kind == BAND)
     else:
         new_map = old_map
     kind = new_map.kind
