@@ -181,11 +181,13 @@ def update_hole_map(old: HoleMap, seen: np.ndarray, changed: np.ndarray
     """``hole_map(inside, seen, ...)`` for the same footprint as ``old`` after the seen
     state of the texels ``changed`` (flat indices) flipped, computed on crops around
     clusters of them (cells of ``_CLUSTER_CELL`` texels that touch): the holes'
-    components and the nearest-seen search are redone in crops that provably hold
-    everything they depend on (each component touching a change lies inside a crop;
-    each texel whose nearest seen texel may change has its whole search distance inside
-    one), else a crop grows. The same map as ``hole_map``; None when a crop would exceed
-    a quarter of the rectangle (classify it whole then)."""
+    components and the nearest-seen search are redone in crops that hold everything
+    they depend on (each component touching a change lies inside a crop; each texel
+    whose nearest seen texel may change has its whole search distance, in cv2's chamfer
+    metric, inside one), else a crop grows. The same map as ``hole_map``, cv2's
+    tie-breaking included (tests/test_hole_map.py checks it against fresh maps on
+    random rectangles); None when a crop would exceed a quarter of the rectangle
+    (classify it whole then)."""
     h, w = old.kind.shape
     if changed.size == 0 or old.near_dist is None:
         return None
