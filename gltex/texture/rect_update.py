@@ -87,6 +87,9 @@ def make_state(static, texel, candidates, primary, versions, gains, p, stats, ra
 
 
 _INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may interact
+# known texels farther than this from every hole texel do not enter its inpainting
+# (Telea reads known texels within the radius and their image gradients, one further)
+_INPAINT_DEPENDS = 2 * INPAINT_RADIUS + 1
 
 
 def _inpaint_crops(rgba: np.ndarray, fill: np.ndarray, stats: np.ndarray,
@@ -341,10 +344,11 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     triangles and the hole classification (by area) are the whole rectangle's (the old
     HoleMap's when no texel's seen state changed, else classified again); a cluster of
     small holes (``_inpaint_crops``' crops: holes closer than the inpainting's reach
-    share one, with that reach as margin) is inpainted again when anything in its crop
-    changed: a known texel's colour (seen, outside the triangles or in a large hole,
-    compared with the old filled texel scaled; large holes always count as changed) or
-    which texels are small holes. The other clusters keep their old texels scaled, as
+    share one, with that reach as margin) is inpainted again when anything its
+    inpainting reads changed: the colour of a known texel within ``_INPAINT_DEPENDS``
+    texels of its holes (seen or outside the triangles: compared with the old filled
+    texel scaled; in a large hole: its nearest seen colour, compared with the old one
+    scaled) or which texels are small holes. The other clusters keep their old texels scaled, as
     reused rectangles do.
     """
     h, w = raw_info.shape[:2]
@@ -391,17 +395,29 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     near2 = near.reshape(h, w)
     lut = scale_lut(scale)[0]
     redo = []
+    reach = np.ones((2 * _INPAINT_DEPENDS + 1,) * 2, np.uint8)
+    old_raw = texels32(np.ascontiguousarray(old.raw_color)).reshape(-1)
     for sl in new_map.crops:
         fill_c = kind[sl] == SMALL
         if not np.array_equal(fill_c, old_kind[sl] == SMALL):
             redo.append(sl)
             continue
-        old_px = old.pixels[sl]
-        old_c = cv2.LUT(old_px, lut[None]) if not np.all(scale == 1.0) else old_px
+        # what inpainting reads: the nearest-filled colours of the known texels near the
+        # holes; the old ones are the old filled texels (scaled), except in large holes,
+        # marked unseen, where they are the old nearest seen colours
+        known = (cv2.dilate(fill_c.astype(np.uint8), reach) > 0) & ~fill_c
+        old_c = cv2.LUT(np.ascontiguousarray(old.pixels[sl]), lut[None]) \
+            if not np.all(scale == 1.0) else old.pixels[sl]
         old32 = texels32(np.ascontiguousarray(old_c)).copy()
-        keep = old_kind[sl] == LARGE  # marked unseen: not scaled
-        old32[keep] = texels32(np.ascontiguousarray(old_px))[keep]
-        if np.any(((near2[sl] ^ old32) & RGB_MASK).astype(bool) & ~fill_c):
+        ys, xs = np.nonzero(known & (old_kind[sl] == LARGE))
+        if ys.size:
+            flat_idx = (ys + sl[0].start) * w + (xs + sl[1].start)
+            src = old_map.near_src[np.searchsorted(old_map.near_idx, flat_idx)]
+            near_old = old_raw[src].view(np.uint8).reshape(-1, 4)
+            if not np.all(scale == 1.0):
+                near_old = cv2.LUT(np.ascontiguousarray(near_old[None]), lut[None])[0]
+            old32[ys, xs] = np.ascontiguousarray(near_old).view(np.uint32).reshape(-1)
+        if np.any(((near2[sl] ^ old32) & RGB_MASK).astype(bool) & known):
             redo.append(sl)
     pixels = out.view(np.uint8).reshape(h, w, 4)
     if redo:
