@@ -7,6 +7,7 @@ import numpy as np
 
 from gltex.camera import Camera, Intrinsics, Pose
 from gltex.evaluate import render_model
+from gltex.texture.holes import ALPHA_MASK, rgb32, texels32
 from gltex.texture.model import TexturedModel
 
 BACKGROUND = (236, 239, 243)
@@ -41,10 +42,10 @@ def preview_texture(texture: np.ndarray, limit: int) -> np.ndarray:
     """A texture page (h, w, 4) uint8 for previews: unseen texels (alpha < 128) grey, and
     reduced by an integer factor (area averaging) until neither side exceeds ``limit``
     texels (UVs are page fractions, so they stay valid)."""
-    texels = np.ascontiguousarray(texture).view(np.uint32)[..., 0]  # R | G<<8 | B<<16 | A<<24
-    grey = np.uint32(UNSEEN_GREY[0] | UNSEEN_GREY[1] << 8 | UNSEEN_GREY[2] << 16)
+    texels = texels32(np.ascontiguousarray(texture))
     # alpha < 128 exactly when the 32-bit texel is below 128 << 24
-    t = np.where(texels < np.uint32(128 << 24), (texels & np.uint32(0xFF000000)) | grey, texels)
+    t = np.where(texels < np.uint32(128 << 24), (texels & ALPHA_MASK) | rgb32(UNSEEN_GREY),
+                 texels)
     t = t.view(np.uint8).reshape(texture.shape)
     h, w = t.shape[:2]
     factor = -(-max(h, w) // max(1, limit))  # ceil

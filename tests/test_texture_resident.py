@@ -84,6 +84,18 @@ def runs(tmp_path_factory, gl):
     resident.close()
 
 
+def _move_first(runs, gl, options):
+    """A resident scene with ``options``: (full run, re-texture after moving the first
+    camera to its true pose, independent full run with the new poses)."""
+    scene, first, true = runs["scene"], runs["first"], runs["true"]
+    with ResidentScene(scene, options, gl=gl) as resident:
+        before = resident.texture()
+        resident.update_poses({first.name: true[first.name]})
+        res = resident.retexture()
+        ref = texture_scene(resident.scene, options, gl=gl)
+    return before, res, ref
+
+
 def test_full_run_equals_texture_scene(runs):
     model, ref = runs["initial"].model, runs["initial_ref"].model
     assert len(model.textures) == len(ref.textures)
@@ -124,12 +136,7 @@ def test_retexture_without_gains_equals_full_run_texel_for_texel(runs, gl):
     rasterise as in a full run, and hole filling is redone where it can change; the
     re-texture then equals a full run exactly."""
     options = TextureOptions(gsd=0.04, colour_adjust=False)
-    scene, first, true = runs["scene"], runs["first"], runs["true"]
-    with ResidentScene(scene, options, gl=gl) as resident:
-        resident.texture()
-        resident.update_poses({first.name: true[first.name]})
-        res = resident.retexture()
-        ref = texture_scene(resident.scene, options, gl=gl)
+    _, res, ref = _move_first(runs, gl, options)
     info = res.report["resident"]
     assert info["rects_retextured_partly"] and info["rects_reused"]
     assert len(res.model.textures) == len(ref.model.textures)
@@ -253,12 +260,8 @@ def _raw_rect(rng, h=160, w=240, pad=2):
 def test_atlas_mode_retexture_matches_full_run(runs, gl):
     """Atlas charts are re-textured from their photo: a moved chart photo re-draws it."""
     options = TextureOptions(mode="atlas")
-    scene, true, first = runs["scene"], runs["true"], runs["first"]
-    with ResidentScene(scene, options, gl=gl) as resident:
-        resident.texture()
-        resident.update_poses({first.name: true[first.name]})
-        res = resident.retexture()
-        ref = texture_scene(resident.scene, options, gl=gl)
+    first = runs["first"]
+    _, res, ref = _move_first(runs, gl, options)
     frac, duv = _compare(res.model, ref.model)
     assert frac >= 0.999, frac
     assert duv <= 1e-9, duv
@@ -271,12 +274,7 @@ def test_photo_derived_gsd_keeps_the_layout_after_a_pose_update(runs, gl):
     ladder) a pose correction leaves every façade's size, page and UVs as they were, so
     the re-texture reuses rectangles; it still matches a full run with the new poses."""
     options = TextureOptions(max_texels=2e6)
-    scene, true, first = runs["scene"], runs["true"], runs["first"]
-    with ResidentScene(scene, options, gl=gl) as resident:
-        before = resident.texture()
-        resident.update_poses({first.name: true[first.name]})
-        res = resident.retexture()
-        ref = texture_scene(resident.scene, options, gl=gl)
+    before, res, ref = _move_first(runs, gl, options)
     rects = lambda r: {q["name"]: (q["page"], q["rect"], q["gsd_m"]) for q in r.report["rects"]}
     assert rects(res) == rects(before) == rects(ref)
     for q in res.report["rects"]:  # snapped: a power of 2^(1/8), within 4.5 % of the photo's

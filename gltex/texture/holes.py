@@ -58,17 +58,6 @@ def nearest_sources(valid: np.ndarray, with_distance: bool = False):
     return out + (dist.reshape(-1)[q],) if with_distance else out
 
 
-def nearest_rgba(color: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """Contiguous copy of ``color`` (h, w, 4) where every texel not ``valid`` takes the
-    whole texel (RGB and alpha) of the nearest valid texel (``nearest_sources``)."""
-    out = np.ascontiguousarray(color).copy()
-    q, src = nearest_sources(valid)
-    if q.size:
-        flat = out.view(np.uint32).reshape(-1)
-        flat[q] = flat[src]
-    return out
-
-
 # what hole filling does with a texel (HoleMap.kind)
 FAR, BAND, SEEN, SMALL, LARGE = 0, 1, 2, 3, 4
 
@@ -113,13 +102,27 @@ class HoleMap:
                    + (self.near_dist.nbytes if self.near_dist is not None else 0))
 
     def inside(self) -> np.ndarray:
+        """(h, w) bool: inside the triangles."""
         return self.kind >= SEEN
+
+    def nearest_filled(self, color: np.ndarray) -> np.ndarray:
+        """Contiguous copy of ``color`` (h, w, 4) in which every texel not SEEN takes the
+        whole texel (RGB and alpha) of its nearest seen texel: what inpainting starts
+        from."""
+        out = np.ascontiguousarray(color).copy()
+        flat = texels32(out).reshape(-1)
+        flat[self.near_idx] = flat[self.near_src]
+        return out
+
+
+def _narrow(idx: np.ndarray, size: int) -> np.ndarray:
+    """Flat indices into an array of ``size`` elements as int32 where they fit."""
+    return idx.astype(np.int32) if size < 2 ** 31 else idx
 
 
 def _index(mask: np.ndarray) -> np.ndarray:
     """Flat indices of ``mask``, int32 where they fit."""
-    idx = np.flatnonzero(mask)
-    return idx.astype(np.int32) if mask.size < 2 ** 31 else idx
+    return _narrow(np.flatnonzero(mask), mask.size)
 
 
 def hole_map(inside: np.ndarray, seen: np.ndarray, max_hole_texels: int, pad: int,
@@ -147,8 +150,8 @@ def hole_map(inside: np.ndarray, seen: np.ndarray, max_hole_texels: int, pad: in
     kind[holes] = LARGE
     kind[fill] = SMALL
     q, src, dist = nearest.result()
-    to32 = (lambda a: a.astype(np.int32)) if inside.size < 2 ** 31 else (lambda a: a)
-    return HoleMap(kind, to32(q), to32(src), _index(fill), _index(holes & ~fill),
+    return HoleMap(kind, _narrow(q, inside.size), _narrow(src, inside.size),
+                   _index(fill), _index(holes & ~fill),
                    _index(band), cstats, small, int(max_hole_texels), int(pad),
                    int(inside.sum()), int(seen.sum()), dist)
 
@@ -202,7 +205,7 @@ def update_hole_map(old: HoleMap, seen: np.ndarray, changed: np.ndarray
         sel = cluster == c
         boxes.append((int(cy[sel].min()), int(cy[sel].max()) + 1, int(cx[sel].min()),
                       int(cx[sel].max()) + 1))
-    inside = old.kind >= SEEN
+    inside = old.inside()
     kind = old.kind.copy()
     flat_kind = kind.reshape(-1)
     now_seen = seen.reshape(-1)[changed]
@@ -364,15 +367,13 @@ def fill_rect_mapped(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
     """``fill_rect``, also returning its HoleMap (None when no texel was seen)."""
     inside = info[..., 2] > 127
     seen = inside & (color[..., 3] > 0)
-    n_inside, n_seen = int(inside.sum()), int(seen.sum())
-    if n_seen == 0:
+    if not seen.any():
+        n_inside = int(inside.sum())
         color[..., :3] = unseen_rgb
         color[..., 3] = 0
         return FillStats(n_inside, 0, 0, n_inside), None
     hm = hole_map(inside, seen, max_hole_texels, pad)
-    rgba = np.ascontiguousarray(color).copy()
-    flat = texels32(rgba).reshape(-1)
-    flat[hm.near_idx] = flat[hm.near_src]
+    rgba = hm.nearest_filled(color)
     kind = hm.kind
     fill = kind == SMALL
     if hm.small_idx.size:
@@ -382,4 +383,4 @@ def fill_rect_mapped(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
     out[...] = (texels32(rgba) & RGB_MASK) | (out & ALPHA_MASK)
     out[fill | (kind == BAND)] |= ALPHA_MASK
     out[kind == LARGE] = rgb32(unseen_rgb)  # alpha 0
-    return FillStats(n_inside, n_seen, int(hm.small_idx.size), int(hm.large_idx.size)), hm
+    return FillStats(hm.n_inside, hm.n_seen, int(hm.small_idx.size), int(hm.large_idx.size)), hm

@@ -348,8 +348,8 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     inpainting reads changed: the colour of a known texel within ``_INPAINT_DEPENDS``
     texels of its holes (seen or outside the triangles: compared with the old filled
     texel scaled; in a large hole: its nearest seen colour, compared with the old one
-    scaled) or which texels are small holes. The other clusters keep their old texels scaled, as
-    reused rectangles do.
+    scaled) or which texels are small holes. The other clusters keep their old texels
+    scaled, as reused rectangles do.
     """
     h, w = raw_info.shape[:2]
     old_map = old.holes
@@ -369,7 +369,7 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
         if ys.size:
             changed.append((ys + y0) * w + (xs + x0))
     if changed:
-        inside = old_kind >= SEEN
+        inside = old_map.inside()
         seen = inside & (raw_color[..., 3] > 0)
         if not seen.any():
             return None
@@ -381,8 +381,8 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     kind = new_map.kind
     # nearest-filled texels (whole texels, as holes.fill_rect fills before inpainting)
     flat = texels32(np.ascontiguousarray(raw_color)).reshape(-1)
-    near = flat.copy()
-    near[new_map.near_idx] = flat[new_map.near_src]
+    near4 = new_map.nearest_filled(raw_color)
+    near = texels32(near4).reshape(-1)
     out = flat.copy()
     out[new_map.near_idx] = (near[new_map.near_idx] & RGB_MASK) | (flat[new_map.near_idx]
                                                                     & ALPHA_MASK)
@@ -393,6 +393,7 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     if new_map.crops is None:
         new_map.crops = _small_hole_clusters((h, w), new_map.cstats, new_map.small)
     near2 = near.reshape(h, w)
+    scaling = not np.all(scale == 1.0)
     lut = scale_lut(scale)[0]
     redo = []
     reach = np.ones((2 * _INPAINT_DEPENDS + 1,) * 2, np.uint8)
@@ -406,22 +407,22 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
         # holes; the old ones are the old filled texels (scaled), except in large holes,
         # marked unseen, where they are the old nearest seen colours
         known = (cv2.dilate(fill_c.astype(np.uint8), reach) > 0) & ~fill_c
-        old_c = cv2.LUT(np.ascontiguousarray(old.pixels[sl]), lut[None]) \
-            if not np.all(scale == 1.0) else old.pixels[sl]
+        old_c = cv2.LUT(np.ascontiguousarray(old.pixels[sl]), lut[None]) if scaling \
+            else old.pixels[sl]
         old32 = texels32(np.ascontiguousarray(old_c)).copy()
         ys, xs = np.nonzero(known & (old_kind[sl] == LARGE))
         if ys.size:
             flat_idx = (ys + sl[0].start) * w + (xs + sl[1].start)
             src = old_map.near_src[np.searchsorted(old_map.near_idx, flat_idx)]
             near_old = old_raw[src].view(np.uint8).reshape(-1, 4)
-            if not np.all(scale == 1.0):
+            if scaling:
                 near_old = cv2.LUT(np.ascontiguousarray(near_old[None]), lut[None])[0]
             old32[ys, xs] = np.ascontiguousarray(near_old).view(np.uint32).reshape(-1)
         if np.any(((near2[sl] ^ old32) & RGB_MASK).astype(bool) & known):
             redo.append(sl)
     pixels = out.view(np.uint8).reshape(h, w, 4)
     if redo:
-        _inpaint_slices(near.view(np.uint8).reshape(h, w, 4), kind == SMALL, redo, pixels)
+        _inpaint_slices(near4, kind == SMALL, redo, pixels)
     stats = FillStats(new_map.n_inside, new_map.n_seen, int(new_map.small_idx.size),
                       int(new_map.large_idx.size))
     return pixels, stats, new_map
