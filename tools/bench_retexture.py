@@ -14,11 +14,17 @@ a full run with the same poses (texels within 2 levels). ``--repeat N`` repeats 
 timings (the box may be shared: compare full run and re-texture of the same repeat).
 ``--singles K`` moves K photos one at a time before the five (each re-texture after one
 changed pose; the match is checked for the first) and prints their median ratio.
+``--floor`` also prints, after each single move, the lower bound any exact re-texture
+that resamples on this GL device has: the time to resample just the triangles that have
+the moved photo as a candidate (every texel it may see must be resampled again: its
+samples changed), alone and with that re-texture's visibility, colour, layout and
+decide stages (hole filling and everything else left out).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 import time
 from pathlib import Path
@@ -32,6 +38,7 @@ from gltex.io.colmap import read_model  # noqa: E402
 from gltex.sample import generate_sample  # noqa: E402
 from gltex.scene import load_scene  # noqa: E402
 from gltex.texture.pipeline import TextureOptions, texture_scene  # noqa: E402
+from gltex.texture.resample import resample_pages  # noqa: E402
 from gltex.texture.resident import ResidentScene  # noqa: E402
 
 DIRS = {"default": Path("/tmp/gltex-bench-sample"),
@@ -83,17 +90,51 @@ def bench(preset: str, args, gl) -> None:
     for rep in range(args.repeat):
         if rep:
             print(f"-- repeat {rep + 1}/{args.repeat} (timings only)")
-        _bench_once(scene, true, options, singles, five, gl, ratios, check=rep == 0)
+        _bench_once(scene, true, options, singles, five, gl, ratios, check=rep == 0,
+                    floor=args.floor)
     full = ratios["full"]
     print(f"over {args.repeat} run(s): full run min {min(full):.2f} s, median "
           f"{np.median(full):.2f} s")
+    if args.floor:
+        per = ratios["floor %"]
+        print(f"  floor after 1 changed pose (resampling the moved photo's candidate texels "
+              f"+ fixed stages): {', '.join(f'{x:.1f}' for x in per)} % (median "
+              f"{np.median(per):.1f} %)")
     for label in ("1 changed pose", "5 changed poses"):
         per = ratios[label + " %"]
         print(f"  {label}: re-texture {', '.join(f'{x:.1f}' for x in per)} % of the full "
               f"run of the same repeat (median {np.median(per):.1f} %)")
 
 
-def _bench_once(scene, true, options, singles, five, gl, ratios, check: bool) -> None:
+def floor_seconds(resident: ResidentScene, name: str, ref_res: float) -> tuple[float, int, int]:
+    """(seconds, texels, all texels): resampling, as the last re-texture did, only the
+    triangles of ``resident``'s current layout that have photo ``name`` among their
+    candidates, timed. Reads ResidentScene's held layout, gains and photo layers (its
+    internals: a measurement, not an API)."""
+    lay = resident._plan.layout
+    photo = [c.name for c in resident.scene.cameras].index(name)
+    rows = np.array([k for k, c in enumerate(lay.candidates) if photo in c], np.int64)
+    if rows.size == 0:
+        return 0.0, 0, 0
+    sub = dataclasses.replace(
+        lay, face=lay.face[rows], page=lay.page[rows], texel=lay.texel[rows],
+        candidates=[lay.candidates[k] for k in rows],
+        primary=None if lay.primary is None else lay.primary[rows],
+        group=None if lay.group is None else lay.group[rows])
+    mesh = resident.scene.mesh
+    t0 = time.perf_counter()
+    out = resample_pages(resident.gl, sub, mesh.vertices, mesh.faces, mesh.face_normals,
+                         resident.scene.cameras, resident._ensure_layers(),
+                         origin=resident.scene.origin, gains=resident._gains,
+                         ref_res=ref_res, options=resident._plan.resample_options)
+    seconds = time.perf_counter() - t0
+    texels = sum(int((page.info[..., 2] > 127).sum()) for page in out)
+    total = int(sum(w * h for w, h in lay.page_sizes))
+    return seconds, texels, total
+
+
+def _bench_once(scene, true, options, singles, five, gl, ratios, check: bool,
+                floor: bool = False) -> None:
     t0 = time.perf_counter()
     texture_scene(scene, options, gl=gl)
     full_s = time.perf_counter() - t0
@@ -114,9 +155,24 @@ def _bench_once(scene, true, options, singles, five, gl, ratios, check: bool) ->
         ratios[label].append(re_s)
         ratios.setdefault(label + " %", []).append(100 * re_s / full_s)
         info = res.report["resident"]
+        floor_line = ""
+        if floor and len(moved) == 1:
+            fl_s, fl_texels, total = floor_seconds(resident, moved[0],
+                                                   info["reference_resolution"])
+            t = res.report["timings_s"]
+            fixed = sum(t[k] for k in ("visibility_s", "colour_s", "layout_s", "decide_s"))
+            floor_line = (f"  floor for {moved[0]}: resampling its {fl_texels} candidate texels "
+                          f"({100 * fl_texels / max(total, 1):.1f} % of the page texels) "
+                          f"takes {fl_s:.2f} s = {100 * fl_s / full_s:.1f} % of the full run; "
+                          f"with the re-texture's visibility, colour, layout and decide "
+                          f"stages ({fixed:.2f} s) "
+                          f"{100 * (fl_s + fixed) / full_s:.1f} %")
+            ratios.setdefault("floor %", []).append(100 * (fl_s + fixed) / full_s)
         if not check or 0 < step < len(singles):
             print(f"{label} ({', '.join(moved)}): retexture {re_s:.2f} s = "
                   f"{100 * re_s / full_s:.1f} % of the full run ({full_s:.2f} s)")
+            if floor_line:
+                print(floor_line)
             continue
         t0 = time.perf_counter()
         ref = texture_scene(resident.scene, options, gl=gl)
@@ -125,6 +181,8 @@ def _bench_once(scene, true, options, singles, five, gl, ratios, check: bool) ->
         print(f"{label} ({', '.join(moved)}): retexture {re_s:.2f} s = "
               f"{100 * re_s / full_s:.1f} % of the full run ({full_s:.2f} s; full run with "
               f"these poses now {ref_s:.2f} s, {100 * re_s / ref_s:.1f} %)")
+        if floor_line:
+            print(floor_line)
         print(f"  stages: {res.report['timings_s']}")
         print(f"  re-textured {len(info['rects_retextured'])}/{len(res.report['rects'])} "
               f"rectangles, {info['texels_retextured']}/{info['texels_total']} texels: "
@@ -149,6 +207,9 @@ def main(argv=None) -> int:
     ap.add_argument("--repeat", type=int, default=1,
                     help="repeat the full run and the re-textures (from a fresh resident "
                          "scene) this many times; the match is checked on the first")
+    ap.add_argument("--floor", action="store_true",
+                    help="after each single move, time resampling only the moved photo's "
+                         "candidate triangles (the lower bound of an exact re-texture)")
     args = ap.parse_args(argv)
     gl = get_context()
     for preset in (("default", "small") if args.preset == "both" else (args.preset,)):
