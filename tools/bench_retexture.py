@@ -24,7 +24,6 @@ decide stages (hole filling and everything else left out).
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 import time
 from pathlib import Path
@@ -116,11 +115,7 @@ def floor_seconds(resident: ResidentScene, name: str, ref_res: float) -> tuple[f
     rows = np.array([k for k, c in enumerate(lay.candidates) if photo in c], np.int64)
     if rows.size == 0:
         return 0.0, 0, 0
-    sub = dataclasses.replace(
-        lay, face=lay.face[rows], page=lay.page[rows], texel=lay.texel[rows],
-        candidates=[lay.candidates[k] for k in rows],
-        primary=None if lay.primary is None else lay.primary[rows],
-        group=None if lay.group is None else lay.group[rows])
+    sub = lay.take(rows)
     mesh = resident.scene.mesh
     t0 = time.perf_counter()
     out = resample_pages(resident.gl, sub, mesh.vertices, mesh.faces, mesh.face_normals,

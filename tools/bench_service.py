@@ -10,7 +10,7 @@ jobs over HTTP and times them from submission to completion (wall) and inside th
 
 ``--singles K`` moves K photos one at a time (each update changes one pose) and prints
 each re-texture's time as a percentage of the full job and their median; the figure for
-the sample scene is ``--large --photos 24 --singles 5``.
+the sample scene is ``--large --photos 24 --singles 4``.
 """
 
 from __future__ import annotations

@@ -65,6 +65,14 @@ class PageLayout:
     primary: np.ndarray | None = None
     group: np.ndarray | None = None  # (k,) triangles of one group (façade) share photos
 
+    def take(self, rows: np.ndarray) -> "PageLayout":
+        """The triangles ``rows`` (indices) only, on the same pages."""
+        rows = np.asarray(rows, np.int64)
+        return PageLayout(self.page_sizes, self.face[rows], self.page[rows], self.texel[rows],
+                          [self.candidates[r] for r in rows.tolist()],
+                          None if self.primary is None else self.primary[rows],
+                          None if self.group is None else self.group[rows])
+
 
 @dataclass
 class PageResult:

@@ -53,7 +53,7 @@ from gltex.texture.pipeline import (
 from gltex.texture.facade_layout import PAD
 from gltex.texture.rect_update import (Decision, RectState, composite, decide, dirty_windows,
                                        fill_rect_fast, make_state, moved, refill_changed, scaled)
-from gltex.texture.resample import PageLayout, resample_pages
+from gltex.texture.resample import resample_pages
 from gltex.visibility import CullingOptions, LabelDepthRenderer, Visibility, compute_visibility
 from gltex.visibility.culling import face_geometry
 
@@ -485,11 +485,9 @@ class ResidentScene:
             k = sub_page[p.page]
             where.append((k, len(regions[k])))
             regions[k].append((p.x + x0, p.y + y0, p.x + x1, p.y + y1))
-        sub = PageLayout([lay.page_sizes[pg] for pg in pages], lay.face[rows],
-                         np.array([sub_page[int(pg)] for pg in lay.page[rows]], np.int32),
-                         lay.texel[rows], [lay.candidates[r] for r in rows.tolist()],
-                         None if lay.primary is None else lay.primary[rows],
-                         None if lay.group is None else lay.group[rows])
+        sub = lay.take(rows)  # on the pages that have jobs only, renumbered
+        sub.page_sizes = [lay.page_sizes[pg] for pg in pages]
+        sub.page = np.array([sub_page[int(pg)] for pg in sub.page], np.int32)
         mesh = self._scene.mesh
         out = resample_pages(self.gl, sub, self._vertices, self._faces, mesh.face_normals,
                              self._cameras, layers, origin=self._scene.origin, gains=gains,
