@@ -399,7 +399,12 @@ def read_model_text(path) -> ColmapModel:
             im = ColmapImage.from_qvec(int(t[0]), t[9], int(t[8]), q, tv, xy, ids)
         _add(m.images, im.image_id, im, "image_id", img_f, f"line {n}")
         img_line[im.image_id] = n
-    for n, line in _data_lines(pts_f):
+    rows = list(_data_lines(pts_f))
+    fast = _points_text_fast(rows)
+    if fast is not None:
+        m.points3d = fast
+        pts_line.update((pid, n) for pid, (n, _) in zip(fast, rows))
+    for n, line in ([] if fast is not None else rows):
         with _located(pts_f, f"line {n}"):
             t = line.split()
             if len(t) < 8 or len(t) % 2:
@@ -413,6 +418,43 @@ def read_model_text(path) -> ColmapModel:
     _check_references(m, img_f, lambda k: f"line {img_line[k]}",
                       pts_f, lambda k: f"line {pts_line[k]}")
     return m
+
+
+def _points_text_fast(rows: list[tuple[int, str]]) -> dict[int, ColmapPoint3D] | None:
+    """points3D.txt data lines ``(line number, text)`` parsed and checked at once (numpy
+    over all points instead of a ColmapPoint3D validation per point: Sceaux's 12,683
+    points in 0.1 s rather than 1 s), giving exactly what the per-line reader gives; None
+    when any line is malformed or out of range, and the per-line reader then names it."""
+    try:
+        parts = [line.split() for _, line in rows]
+        n_tok = np.fromiter((len(t) for t in parts), np.int64, len(parts))
+        if len(parts) and (n_tok.min() < 8 or (n_tok % 2).any()):
+            return None
+        head = np.array([t[:8] for t in parts], dtype=np.float64).reshape(-1, 8)
+        ids = np.array([t[0] for t in parts], dtype=np.int64)
+        rgb = np.array([t[4:7] for t in parts], dtype=np.int64).reshape(-1, 3)
+        flat = np.array([x for t in parts for x in t[8:]], dtype=np.int64)
+    except (ValueError, OverflowError):  # not a number, or not an integer where one is due
+        return None
+    xyz, err = head[:, 1:4], head[:, 7]
+    if (ids.min(initial=0) < 0 or len(np.unique(ids)) != len(ids)
+            or rgb.min(initial=0) < 0 or rgb.max(initial=0) > 255
+            or not (np.isfinite(xyz).all() and np.isfinite(err).all())
+            or flat.min(initial=0) < 0 or flat.max(initial=0) >= 2**31):
+        return None
+    # every point's arrays are read-only views of these (as _frozen makes them read-only)
+    xyz, rgb, flat = np.ascontiguousarray(xyz), rgb.astype(np.uint8), flat.reshape(-1, 2)
+    for a in (xyz, rgb, flat):
+        a.setflags(write=False)
+    ends = np.cumsum((n_tok - 8) // 2).tolist()
+    out = {}
+    start = 0
+    for k, (pid, e, end) in enumerate(zip(ids.tolist(), err.tolist(), ends)):
+        pt = object.__new__(ColmapPoint3D)
+        _set(pt, point3d_id=pid, xyz=xyz[k], rgb=rgb[k], error=e, track=flat[start:end])
+        out[pid] = pt
+        start = end
+    return out
 
 
 def _f(x) -> str:
