@@ -192,23 +192,51 @@ def resample_bands(rs, plan: LayoutPlan, bands: BandSet, options: TextureOptions
     """The band pages of ``plan`` resampled through ``rs`` (a ResidentScene that ran the
     RGB pass: its cameras, GL context and depth buffers). Returns (codes, valid, seen,
     scale) as ``BandTexture`` holds them."""
-    cameras = list(rs.scene.cameras)
-    scene = rs.scene
-    n, nb = len(cameras), bands.n_bands
-    ref_res = reference_resolution(plan.placed)
-    capacity = layer_capacity(cameras, options)
-    passes = [list(range(b, min(b + BANDS_PER_PASS, nb))) for b in range(0, nb, BANDS_PER_PASS)]
+    multi = bands.n_bands > BANDS_PER_PASS
     depth_cache: dict[int, np.ndarray] = {}
-    occlusion = rs.occlusion  # detected occluders of the RGB run (None: not detected)
 
     def base_depth(i):
-        if len(passes) == 1:
+        if not multi:
             return rs.layer_depth(i)
         if i not in depth_cache:
             depth_cache[i] = rs.layer_depth(i)
         return depth_cache[i]
 
-    pages = plan.layout.page_sizes
+    return _resample_passes(rs.gl, rs.scene, plan, plan.layout, list(rs.scene.cameras), bands,
+                            base_depth, rs.occlusion, options, progress)
+
+
+def resample_panorama_bands(rs, plan: LayoutPlan, panoramas: Sequence, bands: BandSet,
+                            options: TextureOptions, progress: ProgressFn = silent):
+    """The band pages of ``plan`` resampled from panoramic line cameras (``panoramas``,
+    ``gltex.panoramic.PanoramicCamera``; ``bands`` holds one file per panorama) instead of
+    the scene's photos: the same pages, texel coordinates and shader settings, each
+    triangle's candidates the panoramas whose label buffers see it
+    (``gltex.texturing.panoramas.panorama_layout``), their depth buffers from
+    ``gltex.zbuffer.panoramic``. Returns (codes, valid, seen, scale, info) with ``info``
+    the panoramas' report (``panorama_layout``)."""
+    from gltex.texturing.panoramas import PanoramaDepths, panorama_layout
+
+    layout, info = panorama_layout(rs.gl, rs.scene, plan.layout, panoramas, options,
+                                   progress)
+    with PanoramaDepths(rs.gl, rs.scene, panoramas) as depths:
+        out = _resample_passes(rs.gl, rs.scene, plan, layout, list(panoramas), bands,
+                               depths.depth, None, options, progress)
+    return (*out, info)
+
+
+def _resample_passes(gl, scene: Scene, plan: LayoutPlan, layout, cameras: list, bands: BandSet,
+                     base_depth, occlusion, options: TextureOptions,
+                     progress: ProgressFn = silent):
+    """The band passes (three bands each) of ``layout`` (``plan``'s pages and texels; its
+    candidates index ``cameras``, whose band files ``bands`` holds): ``base_depth(i)``
+    camera i's resampling depth buffer, ``occlusion`` the cameras' detected occlusion or
+    None. Returns (codes, valid, seen, scale)."""
+    n, nb = len(cameras), bands.n_bands
+    ref_res = reference_resolution(plan.placed)
+    capacity = layer_capacity(cameras, options)
+    passes = [list(range(b, min(b + BANDS_PER_PASS, nb))) for b in range(0, nb, BANDS_PER_PASS)]
+    pages = layout.page_sizes
     codes = [np.zeros((h, w, nb), np.uint8) for w, h in pages]
     valid = [np.zeros((h, w, nb), bool) for w, h in pages]
     seen = [np.zeros((h, w), bool) for w, h in pages]
@@ -233,9 +261,9 @@ def resample_bands(rs, plan: LayoutPlan, bands: BandSet, options: TextureOptions
                 d = np.where(miss, np.float32(0), d).astype(np.float32)
             return d
 
-        layers = PhotoLayers(rs.gl, cameras, capacity, load, depth)
+        layers = PhotoLayers(gl, cameras, capacity, load, depth)
         try:
-            out = resample_pages(rs.gl, plan.layout, mesh.vertices, mesh.faces,
+            out = resample_pages(gl, layout, mesh.vertices, mesh.faces,
                                  mesh.face_normals, cameras, layers, origin=scene.origin,
                                  gains=np.ones((n, 3)), ref_res=ref_res,
                                  options=plan.resample_options)
@@ -255,11 +283,17 @@ def resample_bands(rs, plan: LayoutPlan, bands: BandSet, options: TextureOptions
 
 
 def texture_bands(scene: Scene, bands_dir, options: TextureOptions | None = None, *,
-                  false_colour: Sequence[int] | None = None, gl=None,
-                  progress: ProgressFn = silent) -> BandTexture:
+                  false_colour: Sequence[int] | None = None, panoramas: Sequence | None = None,
+                  gl=None, progress: ProgressFn = silent) -> BandTexture:
     """Texture ``scene`` from its RGB photos and resample the band images of
     ``bands_dir`` (``gltex.io.bands``) onto the same layout (see the module docstring).
 
+    ``panoramas``: panoramic line cameras (``gltex.panoramic.PanoramicCamera`` objects or
+    camera.json paths) whose images the bands are, instead of the photos': one band file
+    per panorama in ``bands_dir``, named like the camera (its JSON ``name``, else the
+    JSON file's stem: ``DIR/panorama.npy`` for ``"name": "panorama"``), at its
+    n_columns x n_rows size; each triangle's texels then come from the panoramas that
+    see it (``gltex.texturing.panoramas``) on the RGB layout.
     ``false_colour``: the bands (0-based) of ``model_bands.glb``'s layer: three for an
     R, G, B composite or one for a colour map; default the first, middle and last band
     (one band: itself; two: both and the first again). Band files are checked before
@@ -268,7 +302,12 @@ def texture_bands(scene: Scene, bands_dir, options: TextureOptions | None = None
     from gltex.texturing.resident import ResidentScene
 
     options = options or TextureOptions()
-    bands = open_band_set(bands_dir, scene.cameras)
+    pano = None
+    if panoramas is not None:
+        from gltex.texturing.panoramas import read_panoramas
+
+        pano = read_panoramas(panoramas)
+    bands = open_band_set(bands_dir, scene.cameras if pano is None else pano)
     nb = bands.n_bands
     if false_colour is None:
         false_colour = (0,) if nb == 1 else (0, nb // 2 if nb > 2 else 1, nb - 1 if nb > 2 else 0)
@@ -276,10 +315,15 @@ def texture_bands(scene: Scene, bands_dir, options: TextureOptions | None = None
     if len(false_colour) not in (1, 3) or not all(0 <= b < nb for b in false_colour):
         raise InputError(f"false colour bands must be 1 or 3 indices in 0..{nb - 1}, "
                          f"got {list(false_colour)}", Path(bands_dir))
+    pano_info = None
     with ResidentScene(scene, options, gl=gl, retain=True) as rs:
         rgb = rs.texture(progress)
         plan = rs.plan  # the LayoutPlan the RGB pages were resampled on
-        codes, valid, seen, scale = resample_bands(rs, plan, bands, options, progress)
+        if pano is None:
+            codes, valid, seen, scale = resample_bands(rs, plan, bands, options, progress)
+        else:
+            codes, valid, seen, scale, pano_info = resample_panorama_bands(
+                rs, plan, pano, bands, options, progress)
     inside = sum(int((s | v.any(-1)).sum()) for s, v in zip(seen, valid))
     report = {
         "n_bands": nb, "bands": list(bands.names),
@@ -296,5 +340,9 @@ def texture_bands(scene: Scene, bands_dir, options: TextureOptions | None = None
         "band_files": [str(p) for p in bands.paths],
         "unseen_rgb": list(options.unseen_rgb),
     }
+    if pano_info is not None:
+        report["layout"] = ("the RGB texture's (same pages, UVs, shader settings); "
+                            "candidates: the panoramas that see each triangle")
+        report["panoramas"] = pano_info
     rgb.report["bands"] = {"n_bands": nb, "sidecar": "bands.json"}
     return BandTexture(rgb, codes, valid, seen, scale, list(bands.names), false_colour, report)

@@ -67,6 +67,7 @@ from gltex.zbuffer import CullingOptions, LabelDepthRenderer, Visibility, comput
 from gltex.zbuffer.culling import face_geometry
 from gltex.zbuffer.occluders import (DetectionSettings, OcclusionMask, detect_occluders,
                                      save_occlusion_masks)
+from gltex.zbuffer.products import is_panoramic, panoramic_buffers
 
 DEFAULT_GAIN_TOLERANCE = 0.006  # relative spread: +-0.3 %, under 0.8 of a level at 255
 
@@ -140,6 +141,7 @@ class ResidentScene:
         self._pose_version = [0] * n
         self._changed: set[int] = set()   # poses changed since the last texture run
         self._renderer: LabelDepthRenderer | None = None
+        self._pano_renderer = None  # PanoramicLabelDepthRenderer, for panoramic cameras
         self._layers: PhotoLayers | None = None
         self._plan: LayoutPlan | None = None
         self._rects: dict[tuple, RectState] = {}
@@ -185,7 +187,8 @@ class ResidentScene:
             old = self._cameras[i]
             if np.array_equal(old.pose.R, pose.R) and np.array_equal(old.pose.t, pose.t):
                 continue
-            self._cameras[i] = Camera(old.intrinsics, pose, old.name)
+            self._cameras[i] = (old.with_pose(pose) if is_panoramic(old)
+                                else Camera(old.intrinsics, pose, old.name))
             self._products[i] = None
             self._pose_version[i] += 1
             self._changed.add(i)
@@ -260,6 +263,9 @@ class ResidentScene:
         if self._renderer is not None:
             self._renderer.release()
             self._renderer = None
+        if self._pano_renderer is not None:
+            self._pano_renderer.release()
+            self._pano_renderer = None
         self._cache = PhotoCache(0)
         self._products = [None] * len(self._cameras)
         self._rects, self._plan = {}, None
@@ -314,7 +320,18 @@ class ResidentScene:
         where its effective mask (``_mask``: user mask and detected occluders) ignores the
         photo, grown by one pixel (``resampling_depth``)."""
         cam = self._cameras[i]
+        if is_panoramic(cam):  # a panoramic line camera: its own renderer (gltex.panoramic)
+            buf = panoramic_buffers(self._ensure_panoramic_renderer(), cam, len(self._faces))
+            return resampling_depth(buf.depth, self._mask(i))
         return resampling_depth(self._ensure_renderer().render(cam).depth, self._mask(i))
+
+    def _ensure_panoramic_renderer(self):
+        if self._pano_renderer is None:
+            from gltex.zbuffer.panoramic import PanoramicLabelDepthRenderer
+
+            self._pano_renderer = PanoramicLabelDepthRenderer(
+                self.gl, self._vertices, self._faces, self._scene.origin)
+        return self._pano_renderer
 
     def _solve_gains(self, obs, moved: list[int], everything: bool) -> np.ndarray:
         """(n, 3) exposure gains: all re-solved (``everything``, or no earlier run), else
@@ -747,4 +764,4 @@ def texture_scene(scene: Scene, options: TextureOptions | None = None, *,
 
 from gltex.texturing.scene_cache import SceneCache  # noqa: E402  (re-export)
 
-__all__ = ["ResidentScene", "SceneCache", "DEFAULT_GAIN_TOLERANCE", "texture_scene"]
+__all__ = ["DEFAULT_GAIN_TOLERANCE", "ResidentScene", "SceneCache", "texture_scene"]

@@ -82,6 +82,27 @@ BufferSink = Callable[[int, Camera, CameraBuffers], None]
 MaskOf = Callable[[int], "np.ndarray | None"]
 
 
+def is_panoramic(camera) -> bool:
+    """Whether ``camera`` is a panoramic line camera (``gltex.panoramic``)."""
+    from gltex.panoramic import PanoramicCamera
+
+    return isinstance(camera, PanoramicCamera)
+
+
+def panoramic_buffers(renderer, camera, n_faces: int, mask: np.ndarray | None = None
+                      ) -> CameraBuffers:
+    """A panorama's buffers as ``LabelDepthRenderer.render(count=True, mask=)`` gives a
+    photo's: labels and depth of ``renderer`` (a ``PanoramicLabelDepthRenderer``), 0 where
+    ``mask`` ((H, W) bool, True = use) is False, and the pixel counts per triangle."""
+    buf = renderer.render(camera)
+    labels, depth = buf.labels, buf.depth
+    if mask is not None:
+        labels = np.where(mask, labels, 0).astype(np.uint32)
+        depth = np.where(mask, depth, 0).astype(np.float32)
+    counts = np.bincount(labels.ravel(), minlength=n_faces + 1)[1:n_faces + 1]
+    return CameraBuffers(labels, depth, buf.near, buf.far, counts.astype(np.int64))
+
+
 def compute_visibility(gl: GLContext, vertices: np.ndarray, faces: np.ndarray,
                        cameras: Sequence[Camera], *, origin: np.ndarray | None = None,
                        facade_of_face: np.ndarray | None = None,
@@ -101,6 +122,9 @@ def compute_visibility(gl: GLContext, vertices: np.ndarray, faces: np.ndarray,
     sees have label 0 and depth 0 there (the resolve pass applies the mask on the GPU).
     ``occluders``: (vertices, faces) that hide the mesh but are not counted
     (``LabelDepthRenderer``; ``Scene.occluders``, e.g. a district's neighbouring buildings).
+    Panoramic line cameras (``gltex.panoramic.PanoramicCamera``) among ``cameras`` get
+    their buffers from ``gltex.zbuffer.panoramic`` (labels and depth always; the
+    ``occluders`` are not drawn into them, nor is ``canvas_scale`` applied).
     """
     faces = np.asarray(faces)
     m = faces.shape[0]
@@ -112,23 +136,40 @@ def compute_visibility(gl: GLContext, vertices: np.ndarray, faces: np.ndarray,
     facade_area = np.bincount(facade_of_face, weights=areas, minlength=n_facades)
     rows, cols, vals = [], [], []
     facade_seen_area = np.zeros((n_facades, len(cameras)))
+
+    def _reduce(i, cam, buf):
+        counts = buf.counts
+        counts[~candidate_mask(cam.center, centroids, normals, options)] = 0
+        nz = np.nonzero(counts)[0]
+        rows.append(np.full(nz.size, i, np.int32))
+        cols.append(nz.astype(np.int32))
+        vals.append(counts[nz].astype(np.int32))
+        seen = nz[counts[nz] >= min_pixels]
+        facade_seen_area[:, i] = np.bincount(facade_of_face[seen], weights=areas[seen],
+                                             minlength=n_facades)
+        if on_buffers is not None:
+            on_buffers(i, cam, buf)
+        progress("visibility", i + 1, len(cameras))
+
+    pano = None  # the panoramic renderer, made at the first panoramic camera
     with LabelDepthRenderer(gl, vertices, faces, origin, canvas_scale=canvas_scale,
                             occluders=occluders) as rend:
-        for i, cam in enumerate(cameras):
-            buf = rend.render(cam, with_depth=with_depth, with_labels=on_buffers is not None,
-                              count=True, mask=None if masks is None else masks(i))
-            counts = buf.counts
-            counts[~candidate_mask(cam.center, centroids, normals, options)] = 0
-            nz = np.nonzero(counts)[0]
-            rows.append(np.full(nz.size, i, np.int32))
-            cols.append(nz.astype(np.int32))
-            vals.append(counts[nz].astype(np.int32))
-            seen = nz[counts[nz] >= min_pixels]
-            facade_seen_area[:, i] = np.bincount(facade_of_face[seen], weights=areas[seen],
-                                                 minlength=n_facades)
-            if on_buffers is not None:
-                on_buffers(i, cam, buf)
-            progress("visibility", i + 1, len(cameras))
+        try:
+            for i, cam in enumerate(cameras):
+                if is_panoramic(cam):
+                    if pano is None:
+                        from gltex.zbuffer.panoramic import PanoramicLabelDepthRenderer
+
+                        pano = PanoramicLabelDepthRenderer(gl, vertices, faces, origin)
+                    buf = panoramic_buffers(pano, cam, m, None if masks is None else masks(i))
+                else:
+                    buf = rend.render(cam, with_depth=with_depth,
+                                      with_labels=on_buffers is not None, count=True,
+                                      mask=None if masks is None else masks(i))
+                _reduce(i, cam, buf)
+        finally:
+            if pano is not None:
+                pano.release()
     counts = sp.csr_matrix((np.concatenate(vals) if vals else np.zeros(0, np.int32),
                             (np.concatenate(rows) if rows else np.zeros(0, np.int32),
                              np.concatenate(cols) if cols else np.zeros(0, np.int32))),
