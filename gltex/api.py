@@ -144,7 +144,8 @@ def texture(scene: Scene, options: TextureOptions | None = None, *,
 
 
 def texture_bands(scene: Scene, bands_dir: PathLike, options: TextureOptions | None = None,
-                  *, false_colour: Sequence[int] | None = None, gl: GLContext | None = None,
+                  *, false_colour: Sequence[int] | None = None,
+                  panoramas: Sequence | None = None, gl: GLContext | None = None,
                   progress: ProgressFn = silent):
     """Texture ``scene`` (as ``texture``) and resample an N-band image set (one float32 or
     uint16 TIFF/NPY per photo in ``bands_dir``, named like the photo, at its size; see
@@ -155,10 +156,17 @@ def texture_bands(scene: Scene, bands_dir: PathLike, options: TextureOptions | N
     ``.save(out_dir, formats=...)``: the RGB outputs plus ``bands_NN.tif`` (float32
     GeoTIFF per page), ``model_bands.glb`` (the ``false_colour`` layer, 3 bands composite
     or 1 band colour map, on the same UVs) and ``bands.json``.
+
+    ``panoramas``: panoramic line cameras (``gltex.panoramic.PanoramicCamera`` objects
+    or camera.json paths) whose images the bands are instead of the photos': one band
+    file per panorama in ``bands_dir`` named like the camera (``DIR/panorama.npy`` for
+    ``"name": "panorama"``); each triangle's texels come from the panoramas that see it
+    (``gltex.texturing.panoramas``), on the RGB layout.
     """
     from gltex.texturing.bands import texture_bands as run
 
-    return run(scene, bands_dir, options, false_colour=false_colour, gl=gl, progress=progress)
+    return run(scene, bands_dir, options, false_colour=false_colour, panoramas=panoramas,
+               gl=gl, progress=progress)
 
 
 def adjust(model: ColmapModel | PathLike, *,

@@ -208,6 +208,13 @@ def _add_texture(sub) -> None:
                         "for IMG_1.jpg; (H, W, N) or (N, H, W)) at the photo's size; writes "
                         "bands_NN.tif (float32 GeoTIFF per page), model_bands.glb "
                         "(false colour) and bands.json")
+    p.add_argument("--panorama", type=Path, action="append", default=None,
+                   metavar="CAMERA_JSON",
+                   help="with --bands: the band images are these panoramic line cameras' "
+                        "(camera.json, \"model\": \"panoramic_line\", as register-image "
+                        "--camera takes it; repeatable), not the photos': one band file per "
+                        "panorama in DIR named like the camera's \"name\" (DIR/panorama.npy "
+                        "for \"name\": \"panorama\"), texels from the panoramas that see them")
     p.add_argument("--false-colour", default=None, metavar="R,G,B",
                    help="with --bands: 0-based bands of model_bands.glb, 3 for an RGB "
                         "composite or 1 for a colour map (default: first, middle, last)")
@@ -227,6 +234,8 @@ def _run_texture(args) -> int:
                                  occlusion_dir=None if args.save_buffers is None
                                  else str(args.save_buffers))
     check_output(args.out)
+    if args.panorama and args.bands is None:
+        raise InputError("--panorama needs --bands DIR (the folder of the panoramas' bands)")
     t0 = time.perf_counter()
     scene = gltex.load_scene(args.mesh, camera_source(args), args.images,
                              photos=args.images_from,
@@ -241,7 +250,7 @@ def _run_texture(args) -> int:
         except ValueError:
             raise InputError(f"--false-colour must be band numbers, got {args.false_colour!r}")
         bands = gltex.texture_bands(scene, args.bands, options, false_colour=fc,
-                                    progress=progress)
+                                    panoramas=args.panorama, progress=progress)
         result = bands.rgb
         paths = bands.save(args.out, formats, crs=args.crs, progress=progress)
     else:
