@@ -40,6 +40,7 @@ FLAT_MAX_TILT_DEG = 10.0                 # planes this close to horizontal use t
 MERGE_TOL = 1e-6                         # metres: vertex positions this close share edges
 _EDGE_BINS = 90                          # 1-degree bins of edge direction modulo 90 degrees
 AREA_ORDER_REL = 1e-8                    # façade areas this close (relative) sort as equal
+CHART_MAX_AREA_SHARE = 1e-3             # regions under this share of the mesh's area may be charted
 
 
 def _frozen(a) -> np.ndarray:
@@ -153,7 +154,8 @@ def face_adjacency(mesh: Mesh, merge_tol: float = MERGE_TOL, vid=None) -> np.nda
 
 
 def segment_facades(mesh: Mesh, *, angle_tol_deg: float = 5.0, dist_tol: float = 0.02,
-                    min_faces: int = 1, up=Z_UP) -> FacadeSegmentation:
+                    min_faces: int = 1, up=Z_UP, chart_max_faces: int = 0,
+                    chart_angle_deg: float = 30.0) -> FacadeSegmentation:
     """Split `mesh` into planar façades by region growing over edge adjacency.
 
     Seeds are taken in order of decreasing triangle area (ties: lower index). A neighbour joins
@@ -164,6 +166,16 @@ def segment_facades(mesh: Mesh, *, angle_tol_deg: float = 5.0, dist_tol: float =
     final plane: Facade.max_dist reports it). Deterministic. For meshes in arbitrary
     (SfM) units scale dist_tol yourself, e.g. 1e-3 * bounding-box diagonal. `up` (3,) is the world
     up used for kinds and frames (``Scene.up``; any direction, not only +Z).
+
+    Charts (``chart_max_faces`` > 0): a photogrammetric mesh is not a few planes, and its
+    noisy or curved parts grow into thousands of regions of one to a few triangles, each
+    of which would become its own padded texture. The triangles of every region with at
+    most ``chart_max_faces`` faces and less than ``CHART_MAX_AREA_SHARE`` of the mesh's
+    area are grown again into charts (``gather_charts``): edge-connected, with normals
+    within ``chart_angle_deg`` of the chart's running mean normal and no distance test.
+    A chart is a ``Facade`` like the others: its frame is its mean plane, its triangles
+    project onto it orthogonally (within ``chart_angle_deg`` of its normal, so a chart
+    does not fold over itself), and ``max_dist`` says how far it departs from the plane.
     """
     up = check_up(up)
     if not (angle_tol_deg > 0 and dist_tol > 0 and min_faces >= 1):
@@ -176,16 +188,15 @@ def segment_facades(mesh: Mesh, *, angle_tol_deg: float = 5.0, dist_tol: float =
 
     # Two faces of one region are within 2 * angle_tol of each other: keep only those pairs.
     vid = merged_vertex_ids(mesh)
-    pairs = face_adjacency(mesh, vid=vid)
-    pair_cos = np.einsum("ij,ij->i", normals[pairs[:, 0]], normals[pairs[:, 1]])
-    pairs = pairs[pair_cos >= np.cos(min(np.pi, 2 * np.radians(angle_tol_deg)))]
-    both = np.concatenate([pairs, pairs[:, ::-1]])
-    both = both[np.lexsort((both[:, 1], both[:, 0]))]
-    indptr = np.searchsorted(both[:, 0], np.arange(mesh.n_faces + 1))
+    all_pairs = face_adjacency(mesh, vid=vid)
+    indptr, neighbours = _neighbour_lists(all_pairs, normals, angle_tol_deg, mesh.n_faces)
     seeds = np.argsort(-areas, kind="stable")
     seeds = seeds[areas[seeds] > 0]
-    label = _grow(rel, mesh.faces, normals, centroids, areas, indptr, both[:, 1], seeds,
+    label = _grow(rel, mesh.faces, normals, centroids, areas, indptr, neighbours, seeds,
                   cos_tol, float(dist_tol))
+    if chart_max_faces > 0:
+        label = gather_charts(label, all_pairs, rel, mesh.faces, normals, centroids, areas,
+                              seeds, max_faces=chart_max_faces, angle_deg=chart_angle_deg)
 
     # Regions -> façades, sorted by decreasing area then lowest face index.
     n_reg = int(label.max()) + 1
@@ -241,6 +252,48 @@ def facades_from_groups(mesh: Mesh, group_of_face, *, up=Z_UP) -> FacadeSegmenta
                        n_reg, up),
         facade_of_face=_frozen(fid.astype(np.int32)), angle_tol_deg=0.0, dist_tol=0.0,
         up=_frozen(up))
+
+
+def _neighbour_lists(pairs, normals, angle_deg, n_faces) -> tuple[np.ndarray, np.ndarray]:
+    """CSR (indptr (n_faces + 1,), neighbours) of the edge-adjacent ``pairs`` whose normals
+    are within 2 * ``angle_deg`` of each other (two faces of one region grown with
+    ``angle_deg`` from its mean normal are), both directions, sorted."""
+    pair_cos = np.einsum("ij,ij->i", normals[pairs[:, 0]], normals[pairs[:, 1]])
+    pairs = pairs[pair_cos >= np.cos(min(np.pi, 2 * np.radians(angle_deg)))]
+    both = np.concatenate([pairs, pairs[:, ::-1]])
+    both = both[np.lexsort((both[:, 1], both[:, 0]))]
+    return np.searchsorted(both[:, 0], np.arange(n_faces + 1)), both[:, 1]
+
+
+def gather_charts(label, pairs, rel, faces, normals, centroids, areas, seeds, *,
+                  max_faces: int, angle_deg: float) -> np.ndarray:
+    """Planar region labels (m,) int64 (-1: none) with the small regions' triangles
+    regrown into charts (see ``segment_facades``): regions of at most ``max_faces``
+    faces and less than ``CHART_MAX_AREA_SHARE`` of the total area give up their
+    triangles, which are grown over the edge adjacency ``pairs`` among themselves, from
+    ``seeds`` (largest triangle first), with normals within ``angle_deg`` of the chart's
+    mean normal and no distance test. -> (m,) int64 labels: the kept regions', then the
+    charts' after them (not yet in façade order)."""
+    if not (0.0 < angle_deg < 90.0):
+        raise InputError(f"chart_angle_deg must be in (0, 90), got {angle_deg}")
+    member = label >= 0
+    n_reg = int(label.max()) + 1 if member.any() else 0
+    size = np.bincount(label[member], minlength=n_reg)
+    reg_area = np.bincount(label[member], weights=areas[member], minlength=n_reg)
+    small = (size <= max_faces) & (reg_area < CHART_MAX_AREA_SHARE * areas.sum())
+    free = member & small[np.maximum(label, 0)]
+    if not free.any():
+        return label
+    inner = pairs[free[pairs[:, 0]] & free[pairs[:, 1]]]
+    indptr, neighbours = _neighbour_lists(inner, normals, angle_deg, len(label))
+    chart = _grow(rel, faces, normals, centroids, areas, indptr, neighbours,
+                  seeds[free[seeds]], float(np.cos(np.radians(angle_deg))), np.inf)
+    kept = np.flatnonzero(~small)
+    renumber = np.full(n_reg, -1, np.int64)
+    renumber[kept] = np.arange(kept.size)
+    out = np.where(member, renumber[np.maximum(label, 0)], -1)
+    out[free] = kept.size + chart[free]
+    return out
 
 
 def _grow(rel, faces, normals, centroids, areas, indptr, neighbours, seeds, cos_tol, dist_tol):

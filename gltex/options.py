@@ -72,6 +72,11 @@ class TextureOptions:
     interpolated (None: 0.5 % of the façade's texels, at least 64); photo_budget_bytes:
     memory for decoded photos and for GPU photo layers, each; facade_angle_tol_deg /
     facade_dist_tol: façade segmentation (None: 1e-3 of the mesh diagonal);
+    chart_max_faces / chart_angle_deg: façade mode gathers the triangles of planar regions
+    of at most this many faces (and under 0.1 % of the mesh's area: the noisy and curved
+    parts of a photogrammetric mesh) into charts whose normals stay within this angle of
+    their mean, each textured as one façade on its mean plane (0: no charts;
+    ``gltex.facades.segment_facades``);
     detect_occluders: find what stands in front of the mesh in each photo (trees, cars,
     people; gltex.zbuffer.occluders) and leave it out wherever a photo colours the model
     (hard cut at occlusion 0.5 in visibility counts, colour observations and the depth
@@ -94,6 +99,8 @@ class TextureOptions:
     photo_budget_bytes: int = 1_500_000_000
     facade_angle_tol_deg: float = 5.0
     facade_dist_tol: float | None = None
+    chart_max_faces: int = 8
+    chart_angle_deg: float = 30.0
     colour_points: int = 20000
     smoothness: float = 1.0  # atlas mode: Potts weight relative to the data term
     detect_occluders: bool = False
@@ -121,6 +128,8 @@ class TextureOptions:
         check_number("facade_angle_tol_deg", self.facade_angle_tol_deg, 0.0, 90.0, unit="degrees")
         if self.facade_dist_tol is not None:
             check_number("facade_dist_tol", self.facade_dist_tol, 0.0, unit="metres")
+        check_number("chart_max_faces", self.chart_max_faces, 0, open_low=False, integer=True)
+        check_number("chart_angle_deg", self.chart_angle_deg, 0.0, 89.0, unit="degrees")
         check_number("colour_points", self.colour_points, 1, open_low=False, integer=True)
         check_number("smoothness", self.smoothness, 0.0, open_low=False)
         check_number("occluder_neighbours", self.occluder_neighbours, 2, 16, open_low=False,

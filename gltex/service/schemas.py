@@ -103,6 +103,12 @@ class TextureJobOptions(Strict):
     facade_dist_tol: float | None = Field(_T.facade_dist_tol, gt=0, description="façade "
                                           "segmentation: plane distance tolerance, metres "
                                           "(null: 1e-3 of the mesh diagonal)")
+    chart_max_faces: StrictInt = Field(_T.chart_max_faces, ge=0, le=2**31 - 1,
+                                       description="façade mode: planar regions of at most "
+                                       "this many faces are gathered into charts (0: none)")
+    chart_angle_deg: float = Field(_T.chart_angle_deg, gt=0, le=89, description="façade "
+                                   "mode: a chart's normals stay within this angle of its "
+                                   "mean, degrees")
     smoothness: float = Field(_T.smoothness, ge=0, le=1000, description="atlas mode: Potts "
                               "weight relative to the data term")
     unseen_rgb: tuple[Annotated[StrictInt, Field(ge=0, le=255)],

@@ -55,14 +55,17 @@ class TextureResult:
 
 def segment_scene(scene: Scene, options: TextureOptions) -> FacadeSegmentation:
     """The scene's planar façades: its given ``facade_groups`` when it has them, else
-    region growing (``segment_facades``) with the options' tolerances."""
+    region growing (``segment_facades``) with the options' tolerances, and in façade
+    mode the small regions gathered into charts (``chart_max_faces``)."""
     if scene.facade_groups is not None:
         return facades_from_groups(scene.mesh, scene.facade_groups, up=scene.up)
     v = scene.mesh.vertices
     diag = float(np.linalg.norm(v.max(0) - v.min(0)))
     tol = options.facade_dist_tol or 1e-3 * diag
+    charts = options.chart_max_faces if options.mode == "facade" else 0
     return segment_facades(scene.mesh, angle_tol_deg=options.facade_angle_tol_deg,
-                           dist_tol=tol, up=scene.up)
+                           dist_tol=tol, up=scene.up, chart_max_faces=charts,
+                           chart_angle_deg=options.chart_angle_deg)
 
 
 def facade_index_of_faces(seg: FacadeSegmentation) -> np.ndarray:
