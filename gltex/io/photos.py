@@ -271,3 +271,9 @@ class PhotoCache:
                 _, old = self._items.popitem(last=False)
                 self._bytes -= old.nbytes
         return rgb
+
+    def clear(self) -> None:
+        """Drop every decoded photo (the hit and miss counts stay)."""
+        with self._lock:
+            self._items.clear()
+            self._bytes = 0

@@ -79,16 +79,36 @@ class PhotoLayers:
             self._layer_of[p] = layer
         return {p: self._layer_of[p] for p in photos}
 
+    def put(self, photo: int, rgb: np.ndarray, depth: np.ndarray) -> bool:
+        """Upload ``photo`` from what the caller already has (its photo as ``load_photo``
+        gives it, its depth buffer as ``load_depth`` does) into a free layer, so that
+        ``ensure`` need not load it: e.g. the depth the visibility pass rendered, so no
+        photo's depth is rendered twice. False (nothing done) when no layer is free; a
+        resident photo is uploaded again into its own layer."""
+        photo = int(photo)
+        layer = self._layer_of.get(photo)
+        if layer is None:
+            free = sorted(set(range(self.capacity)) - set(self._layer_of.values()))
+            if not free:
+                return False
+            layer = free[0]
+        self._write(photo, layer, rgb, depth)
+        self._layer_of[photo] = layer
+        self._layer_of.move_to_end(photo)
+        return True
+
     def _upload(self, photo: int, layer: int) -> None:
+        self._write(photo, layer, self._load_photo(photo), self._load_depth(photo))
+
+    def _write(self, photo: int, layer: int, rgb: np.ndarray, depth: np.ndarray) -> None:
         cam = self.cameras[photo]
         w, h = cam.intrinsics.size
-        rgb = self._load_photo(photo)
         rgba = np.empty((h, w, 4), np.uint8)
         rgba[..., :3] = rgb[..., :3]
         rgba[..., 3] = rgb[..., 3] if rgb.shape[2] == 4 else 255
-        self.photos.write(rgba.tobytes(), viewport=(0, 0, layer, w, h, 1))
-        depth = np.ascontiguousarray(self._load_depth(photo), dtype=np.float32)
-        self.depths.write(depth.tobytes(), viewport=(0, 0, layer, w, h, 1))
+        self.photos.write(rgba, viewport=(0, 0, layer, w, h, 1))
+        depth = np.ascontiguousarray(depth, dtype=np.float32)
+        self.depths.write(depth, viewport=(0, 0, layer, w, h, 1))
         self.uploads += 1
 
     def invalidate(self, photos) -> None:

@@ -392,10 +392,14 @@ class ResidentScene:
             save_occlusion_masks(opts.occlusion_dir, self._cameras, masks)
 
     def _render_cameras(self, which: list[int], progress: ProgressFn) -> None:
-        """Label buffers of ``which`` reduced to their per-camera products."""
+        """Label buffers of ``which`` reduced to their per-camera products. The depth
+        buffer rendered in the same pass goes straight into the camera's GPU photo layer
+        with its photo (``PhotoLayers.put``, while layers are free), so resampling does
+        not render it again."""
         if not which:
             return
         opts = self.options
+        layers = self._ensure_layers()
         cams = [self._cameras[i] for i in which]
         chunks: dict[int, tuple] = {}
         # effective masks of the cameras (user AND NOT detected occluders), as read
@@ -410,17 +414,22 @@ class ResidentScene:
             i = which[j]
             obs = ColourObservations(*self._obs_points)
             cobs = ColourObservations(*self._cobs_points)
+            keep = held.pop(j, None)
             # labels are 0 where masked; the observations' 3x3 windows need one more pixel
-            labels = observation_labels(buf.labels, held.pop(j, None))
+            labels = observation_labels(buf.labels, keep)
             if opts.colour_adjust:
                 obs.add(i, cam, labels, self._photo(i))
             cobs.add(i, cam, labels, self._photo(i))
             chunks[i] = ((tuple(obs.photo), tuple(obs.point), tuple(obs.rgb)),
                          (tuple(cobs.photo), tuple(cobs.point), tuple(cobs.rgb)))
+            # the depth is already 0 where masked: resampling_depth grows that by a pixel,
+            # as _depth does for the layer
+            layers.put(i, self._layer_photo(i), resampling_depth(buf.depth, keep))
         vis = compute_visibility(self.gl, self._vertices, self._faces, cams,
                                  origin=self._scene.origin, facade_of_face=self._facade_of_face,
                                  options=CullingOptions(max_angle_deg=opts.max_angle_deg),
-                                 on_buffers=on_buffers, occluders=self._scene.occluder_geometry,
+                                 with_depth=True, on_buffers=on_buffers,
+                                 occluders=self._scene.occluder_geometry,
                                  masks=None if mask_of is None else mask, progress=progress)
         counts = vis.pixel_counts.tocsr()
         for j, i in enumerate(which):
@@ -570,6 +579,8 @@ class ResidentScene:
         options = self.options
         t0 = time.perf_counter()
         layers = self._ensure_layers()
+        if len(layers.resident()) == len(self._cameras):
+            self._cache.clear()  # every photo is on the GPU: nothing reads them again
         try:
             pages = self._resample_whole(plan, gains, ref_res, layers, progress)
         finally:
@@ -731,8 +742,10 @@ class ResidentScene:
         return self._layers_bytes() + pages <= self.memory_budget_bytes // 2
 
     def _photo_cache_budget(self) -> int:
-        if not self.retain:  # a quarter of the photo budget, as nothing else is held
-            return int(self.options.photo_budget_bytes // 4)
+        if not self.retain:
+            if self._capacity >= len(self._cameras) and not self.options.detect_occluders:
+                return 0  # each photo goes to its GPU layer as visibility reads it (one kept)
+            return int(self.options.photo_budget_bytes // 4)  # nothing else is held
         held = sum(s.nbytes for s in self._rects.values()) + self._layers_bytes()
         left = max(0, self.memory_budget_bytes - held)
         return int(min(self.options.photo_budget_bytes // 4, left // 2))
