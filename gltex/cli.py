@@ -321,6 +321,9 @@ def main(argv: list[str] | None = None) -> int:
         from gltex.gl.context import ENV_DEVICE
 
         os.environ[ENV_DEVICE] = str(args.egl_device)
+    from gltex.memory import return_freed_memory
+
+    return_freed_memory()  # this process's stages free photo-sized buffers: give them back
     try:
         return args.run(args)
     except InputError as err:
