@@ -457,3 +457,25 @@ def test_preview_texture_greys_unseen_texels_then_area_averages():
     assert small.shape == (16, 12, 4)
     blocks = expected.reshape(16, 4, 12, 4, 4).mean(axis=(1, 3))
     assert np.abs(small.astype(np.float64) - blocks).max() <= 0.5 + 1e-9
+
+
+def test_sidecar_text_is_the_same_json_with_long_lists_one_item_per_line():
+    """The sidecar's layout (gltex.export.sidecar_text) parses to what json.dumps of the
+    same report parses to (numpy values converted), with one rectangle per line."""
+    import json
+
+    from gltex.export import LONG_LIST, sidecar_text
+
+    rects = [{"name": f"facade_{k}", "rect": [k, 0, 5, 7], "gsd_m": np.float64(0.01) * k,
+              "photos": ["a.jpg", "b.jpg"]} for k in range(LONG_LIST + 5)]
+    info = {"n_faces": np.int64(12), "gains": [[1.0, 0.9, np.float32(1.25)]],
+            "options": {"mode": "facade", "unseen_rgb": [255, 0, 255]}, "rects": rects,
+            "notes": "été", "empty": []}
+    text = sidecar_text(info)
+    want = json.loads(json.dumps(info, default=lambda o: o.item()))
+    assert json.loads(text) == want
+    lines = text.splitlines()
+    assert sum(line.strip().startswith('{"name": "facade_') for line in lines) == len(rects)
+    assert '"notes": "été"' in text                      # UTF-8, not \u escapes
+    with pytest.raises(ValueError):
+        sidecar_text({"x": float("nan")})

@@ -64,10 +64,35 @@ def _jsonable(obj):
     raise TypeError(f"sidecar value of type {type(obj).__name__} is not JSON serialisable")
 
 
+LONG_LIST = 16  # sidecar lists longer than this are written one compact item per line
+
+
+def sidecar_text(info: dict) -> str:
+    """``info`` as JSON text (numpy values converted, NaN refused): indented by 2 at the top
+    level and inside its short values; a top-level list of more than ``LONG_LIST`` items
+    (the rectangles, the gains) holds one compact item per line. Python's json module
+    encodes in C only without indentation: Sceaux mesh_refine.ply's 3.3 MB report took
+    1.4 s fully indented."""
+    def dumps(value, indent):
+        return json.dumps(value, indent=indent, ensure_ascii=False, default=_jsonable,
+                          allow_nan=False)
+
+    if not isinstance(info, dict):
+        return dumps(info, 2)
+    parts = []
+    for key, value in info.items():
+        head = f"  {dumps(str(key), None)}: "
+        if isinstance(value, (list, tuple)) and len(value) > LONG_LIST:
+            items = ",\n".join("    " + dumps(v, None) for v in value)
+            parts.append(f"{head}[\n{items}\n  ]")
+        else:
+            parts.append(head + dumps(value, 2).replace("\n", "\n  "))
+    return "{\n" + ",\n".join(parts) + "\n}" if parts else "{}"
+
+
 def write_sidecar(path: str | Path, info: dict) -> Path:
-    """Write ``info`` as indented UTF-8 JSON at ``path``, atomically (numpy values converted)."""
-    text = json.dumps(info, indent=2, ensure_ascii=False, default=_jsonable, allow_nan=False)
-    return atomic_write_text(path, text + "\n")
+    """Write ``info`` as UTF-8 JSON (``sidecar_text``) at ``path``, atomically."""
+    return atomic_write_text(path, sidecar_text(info) + "\n")
 
 
 __all__ = ["EXPORTERS", "EXTENSIONS", "export_model", "write_sidecar", "export_glb",
