@@ -106,8 +106,9 @@ def generate_sample(out_dir, *, seed: int = 0, n_photos: int | None = None,
     3 cm texels, 600 tie points. Any parameter given overrides the preset.
     ``photo_effects=False`` leaves out exposure, white balance, vignette and noise (JPEG
     compression stays). ``occluders``: "default" (the tree 4.5 m in front of the north
-    wall) or "hard" (2.7 m in front, hiding parts of the wall in their best photos; see
-    gltex.sample.occluder). ``progress(stage, done, total)`` is called as work proceeds.
+    wall) or "hard" (2.7 m in front, hiding parts of the wall in their best photos, and a
+    car parked 1 m in front of the east wall; see gltex.sample.occluder).
+    ``progress(stage, done, total)`` is called as work proceeds.
     """
     tree = tree_shape(occluders)
     progress = progress or silent
@@ -152,7 +153,8 @@ def generate_sample(out_dir, *, seed: int = 0, n_photos: int | None = None,
                          colmap_cams, photo_meta, points3d, eval_views)
     if occluders != "default":  # the default sample's scene.json stays as it was
         manifest["occluder"]["preset"] = occluders
-        manifest["occluder"]["description"] = ("a tree 2.7 m in front of main_north, "
+        manifest["occluder"]["description"] = ("a tree 2.7 m in front of main_north and a "
+                                               "car-like box 1 m in front of main_east, "
                                                "rendered into the photos only")
     write_json(root / "scene.json", manifest)
     progress("writing", 1, 1)

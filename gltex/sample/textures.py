@@ -332,3 +332,63 @@ def leaves_texture(seed: int, size=(512, 512)) -> np.ndarray:
     c = np.where((leaf > 0.55)[..., None], c * np.float32(1.35) + np.float32(0.03), c)
     c = np.where((clumps < -0.35)[..., None], c * np.float32(0.45), c)
     return np.clip(np.rint(c * 255), 0, 255).astype(np.uint8)
+
+
+CAR_PAINT = (0.14, 0.27, 0.55)   # sRGB albedo of the car's body (a blue unlike the walls)
+CAR_TEXEL = 0.01                 # metres per texel of the car's textures
+
+
+def car_textures(seed: int, size=(4.2, 1.8, 1.5)) -> list[np.ndarray]:
+    """The car-like box's (h, w, 3) uint8 textures [side, end, top] (texel ``CAR_TEXEL``
+    metres; ``size`` = length, width, height in metres). Side: body paint with door seams,
+    a window band (glass, pillars), wheels and a dark sill, row 0 at the roof line; end:
+    windscreen, lights and a plate; top: paint with a glass roof. Deterministic in seed."""
+    rng = np.random.default_rng([seed, 904])
+    length, width, height = size
+    paint = np.array(CAR_PAINT, np.float32)
+    glass = np.array([0.10, 0.13, 0.17], np.float32)
+
+    def canvas(w_m, h_m):
+        w, h = round(w_m / CAR_TEXEL), round(h_m / CAR_TEXEL)
+        x = ((np.arange(w) + 0.5) * CAR_TEXEL)[None, :].astype(np.float32)
+        z = (h_m - (np.arange(h) + 0.5) * CAR_TEXEL)[:, None].astype(np.float32)
+        img = np.empty((h, w, 3), np.float32)
+        img[:] = paint * (1.0 + 0.06 * value_noise((h, w), 30.0, rng))[..., None]
+        return img, x, z
+
+    def put(img, sel, colour):
+        img[sel] = colour
+
+    side, x, z = canvas(length, height)
+    put(side, np.broadcast_to(z < 0.25, side.shape[:2]), (0.07, 0.07, 0.08))
+    win = (z > 0.95) & (z < 1.42) & (x > 1.05) & (x < 3.55)
+    shine = (0.10 * np.clip((x - 1.05) / 2.5 - 0.6 * (z - 0.95), 0, 1))[..., None]
+    side = np.where(win[..., None], glass + shine, side)
+    for xp in (1.05, 2.25, 3.45):  # pillars and door seams below them
+        put(side, np.broadcast_to((np.abs(x - xp - 0.05) < 0.05) & (z > 0.95), side.shape[:2]),
+            paint * 0.9)
+        put(side, np.broadcast_to((np.abs(x - xp - 0.05) < 0.006) & (z > 0.25) & (z < 0.95),
+                                  side.shape[:2]), paint * 0.35)
+    for xw in (0.85, 3.35):        # wheels: tyre and rim
+        r = np.hypot(x - xw, z - 0.33)
+        put(side, r < 0.33, (0.05, 0.05, 0.05))
+        put(side, r < 0.19, (0.62, 0.63, 0.65))
+    for xh in (1.5, 2.7):           # door handles
+        put(side, np.broadcast_to((np.abs(x - xh) < 0.08) & (np.abs(z - 0.85) < 0.015),
+                                  side.shape[:2]), (0.75, 0.76, 0.78))
+
+    end, x, z = canvas(width, height)
+    put(end, np.broadcast_to((z > 0.95) & (z < 1.42) & (x > 0.12) & (x < width - 0.12),
+                             end.shape[:2]), glass)
+    for xl in (0.25, width - 0.25):  # lights
+        put(end, (np.abs(x - xl) < 0.15) & (np.abs(z - 0.75) < 0.07), (0.85, 0.80, 0.55))
+    put(end, (np.abs(x - width / 2) < 0.26) & (np.abs(z - 0.45) < 0.06), (0.92, 0.92, 0.90))
+    put(end, np.broadcast_to(z < 0.25, end.shape[:2]), (0.07, 0.07, 0.08))
+
+    top, x, y = canvas(length, width)
+    put(top, (x > 1.2) & (x < 3.4) & (y > 0.25) & (y < width - 0.25), glass)
+    out = []
+    for img in (side, end, top):
+        img = img * (1.0 + grain(img.shape[:2], rng, 0.03)[..., None])
+        out.append(np.clip(np.rint(img * 255), 0, 255).astype(np.uint8))
+    return out
