@@ -225,6 +225,24 @@ def to_rgb8(im: Image.Image) -> np.ndarray:
     return np.asarray(im.convert("RGB"))
 
 
+def _is_rgb_jpeg(im: Image.Image) -> bool:
+    return im.format == "JPEG" and im.mode == "RGB"
+
+
+def _decoded_rgb_jpeg(path: Path, im: Image.Image) -> np.ndarray | None:
+    """An RGB JPEG (the common photo) decoded by OpenCV: the same pixels as PIL's decoder
+    (both libjpeg-turbo, default IDCT and upsampling; the module docstring's rule), in a
+    third of the time, as PIL hands its pixels to numpy through a chunked copy (Sceaux's
+    2832 x 2128 photos: 0.31 s -> 0.13 s each under load). None when OpenCV cannot read
+    it (PIL then decodes it) or gives another size."""
+    import cv2
+
+    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR | cv2.IMREAD_IGNORE_ORIENTATION)
+    if bgr is None or bgr.shape[:2] != (im.height, im.width):
+        return None
+    return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+
+
 def load_photo(path: str | Path, *, expected_size: tuple[int, int] | None = None,
                max_pixels: int | None = None) -> np.ndarray:
     """Decode a photo to (H, W, 3) uint8 RGB (module docstring), checking its header first
@@ -233,7 +251,9 @@ def load_photo(path: str | Path, *, expected_size: tuple[int, int] | None = None
     try:
         with _opened(path) as im:
             _checked(im, path, expected_size, max_pixels, "its camera")
-            rgb = to_rgb8(im)
+            rgb = _decoded_rgb_jpeg(path, im) if _is_rgb_jpeg(im) else None
+            if rgb is None:
+                rgb = to_rgb8(im)
     except InputError:
         raise
     except (OSError, ValueError, SyntaxError, EOFError) as err:
