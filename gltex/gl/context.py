@@ -123,6 +123,24 @@ class GLContext:
         self.ctx.release()
 
 
+def read_attachment(fbo, attachment: int, shape: tuple[int, ...], dtype,
+                    viewport: tuple[int, int, int, int] | None = None) -> "np.ndarray":
+    """A framebuffer attachment read straight into a new writable array of ``shape``
+    ((h, w) or (h, w, components)) and ``dtype`` (uint8, uint32 or float32; row 0 = the
+    framebuffer's row 0), for ``viewport`` (x, y, w, h; default the whole attachment):
+    one copy out of GL instead of bytes and then an array copy of them."""
+    import numpy as np
+
+    dt = np.dtype(dtype)
+    out = np.empty(shape, dt)
+    components = shape[2] if len(shape) == 3 else 1
+    code = {np.dtype(np.uint8): "f1", np.dtype(np.uint32): "u4",
+            np.dtype(np.float32): "f4"}[dt]
+    fbo.read_into(out, viewport=viewport, components=components, attachment=attachment,
+                  dtype=code)
+    return out
+
+
 _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections import OrderedDict
 from typing import Callable, Sequence
 
+import cv2
 import moderngl
 import numpy as np
 
@@ -103,9 +104,10 @@ class PhotoLayers:
     def _write(self, photo: int, layer: int, rgb: np.ndarray, depth: np.ndarray) -> None:
         cam = self.cameras[photo]
         w, h = cam.intrinsics.size
-        rgba = np.empty((h, w, 4), np.uint8)
-        rgba[..., :3] = rgb[..., :3]
-        rgba[..., 3] = rgb[..., 3] if rgb.shape[2] == 4 else 255
+        if rgb.shape[2] == 4:
+            rgba = np.ascontiguousarray(rgb, dtype=np.uint8)
+        else:  # alpha 255; cv2's SIMD copy, several times numpy's strided one
+            rgba = cv2.cvtColor(np.ascontiguousarray(rgb, dtype=np.uint8), cv2.COLOR_RGB2RGBA)
         self.photos.write(rgba, viewport=(0, 0, layer, w, h, 1))
         depth = np.ascontiguousarray(depth, dtype=np.float32)
         self.depths.write(depth, viewport=(0, 0, layer, w, h, 1))

@@ -15,7 +15,7 @@ import moderngl
 import numpy as np
 
 from gltex.camera import Camera, gl_matrix_bytes
-from gltex.gl.context import GLContext
+from gltex.gl.context import GLContext, read_attachment
 from gltex.progress import ProgressFn, silent
 from gltex.texturing.layers import PhotoLayers
 from gltex.zbuffer.buffers import release_target
@@ -363,8 +363,7 @@ def _read(fbo, window: tuple[int, int, int, int]) -> PageResult:
     w, h = x1 - x0, y1 - y0
     out = []
     for attachment in (0, 1):
-        data = fbo.read(viewport=(x0, y0, w, h), attachment=attachment, components=4)
-        out.append(np.frombuffer(data, np.uint8).reshape(h, w, 4).copy())
+        out.append(read_attachment(fbo, attachment, (h, w, 4), np.uint8, (x0, y0, w, h)))
     return PageResult(*out)
 
 

@@ -42,7 +42,7 @@ import numpy as np
 from gltex.camera import Camera, gl_matrix_bytes, gl_projection
 from gltex.canvas import Canvas, canvas_for
 from gltex.errors import InputError
-from gltex.gl.context import GLContext
+from gltex.gl.context import GLContext, read_attachment
 
 
 DENSE_MESH_FACES = 250_000
@@ -337,11 +337,9 @@ class LabelDepthRenderer:
             counts = np.frombuffer(self._counts.read(), np.uint32)[1:self.n_faces + 1]
             counts = counts.astype(np.int64)
         if with_labels:
-            labels = np.frombuffer(fbo.read(attachment=0, components=1, dtype="u4"),
-                                   np.uint32).reshape(H, W).copy()
+            labels = read_attachment(fbo, 0, (H, W), np.uint32)
         if with_depth:
-            depth = np.frombuffer(fbo.read(attachment=1, components=1, dtype="f4"),
-                                  np.float32).reshape(H, W).copy()
+            depth = read_attachment(fbo, 1, (H, W), np.float32)
         return CameraBuffers(labels, depth, near, far, counts)
 
 
