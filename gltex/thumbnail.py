@@ -41,6 +41,7 @@ from gltex.up import horizontal_frame  # east, north, up (re-exported here)
 
 BACKGROUND = (236, 239, 243)
 UNSEEN_GREY = (150, 150, 150)
+PREVIEW_ROWS = 256  # texture rows greyed at a time (preview_texture)
 MIN_WALL_SHARE = 0.01    # walls below this share of the area: frame the whole model
 FOOTPRINT_QUANTILE = 0.005
 FRAME_MARGIN = 0.05      # fraction of the picture's half-size left free at the tightest side
@@ -137,10 +138,14 @@ def preview_texture(texture: np.ndarray, limit: int) -> np.ndarray:
     reduced by an integer factor (area averaging) until neither side exceeds ``limit``
     texels (UVs are page fractions, so they stay valid)."""
     texels = texels32(np.ascontiguousarray(texture))
-    # alpha < 128 exactly when the 32-bit texel is below 128 << 24
-    t = np.where(texels < np.uint32(128 << 24), (texels & ALPHA_MASK) | rgb32(UNSEEN_GREY),
-                 texels)
-    t = t.view(np.uint8).reshape(texture.shape)
+    out = np.empty_like(texels)
+    grey = rgb32(UNSEEN_GREY)
+    for r in range(0, len(texels), PREVIEW_ROWS):  # in bands: no page-sized temporaries
+        band = texels[r:r + PREVIEW_ROWS]
+        # alpha < 128 exactly when the 32-bit texel is below 128 << 24
+        np.copyto(out[r:r + PREVIEW_ROWS], np.where(band < np.uint32(128 << 24),
+                                                     (band & ALPHA_MASK) | grey, band))
+    t = out.view(np.uint8).reshape(texture.shape)
     h, w = t.shape[:2]
     factor = -(-max(h, w) // max(1, limit))  # ceil
     if factor > 1:
