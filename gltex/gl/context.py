@@ -52,6 +52,7 @@ class GLContext:
         self._programs: dict[tuple, object] = {}
         self._compute: dict[str, object] = {}
         self._default_fbo = None  # framebuffer 0, bound before releasing a bound one
+        self._flush = None  # (program, vao, framebuffer, renderbuffer) of drop_released
 
     @property
     def renderer(self) -> str:
@@ -115,7 +116,34 @@ class GLContext:
             self._default_fbo.use()
         fbo.release()
 
+    def drop_released(self) -> None:
+        """Let the driver free the memory of textures and framebuffers just released.
+
+        Mesa keeps the last draw's sampler views and framebuffer state, and with them
+        the storage of a deleted texture that draw sampled (llvmpipe: host memory), until
+        the next draw validates the state: the photo layers of a finished resampling pass
+        (430 MB on Sceaux) stayed resident to the end of the run. One full-screen triangle drawn
+        into a 1 x 1 framebuffer with no texture bound replaces that state."""
+        import moderngl
+
+        ctx = self.ctx
+        if self._flush is None:
+            prog = self.program("fullscreen.vert", "flush.frag")
+            target = ctx.renderbuffer((1, 1), 4)
+            self._flush = (ctx.vertex_array(prog, []),
+                           ctx.framebuffer(color_attachments=[target]), target)
+        vao, fbo, _ = self._flush
+        bound = ctx.fbo
+        fbo.use()
+        vao.render(moderngl.TRIANGLES, vertices=3)
+        if bound is not None and bound is not fbo:
+            bound.use()
+
     def release(self) -> None:
+        if self._flush is not None:
+            for obj in self._flush:
+                obj.release()
+            self._flush = None
         for prog in self._programs.values():
             prog.release()
         self._programs.clear()

@@ -130,3 +130,4 @@ class PhotoLayers:
     def release(self) -> None:
         self.photos.release()
         self.depths.release()
+        self.gl.drop_released()

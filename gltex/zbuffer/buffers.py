@@ -81,6 +81,7 @@ def release_target(gl, fbo, attachments) -> None:
         gl.release_framebuffer(fbo)
         for a in attachments:
             a.release()
+        gl.drop_released()
 
 
 class LabelDepthRenderer:
