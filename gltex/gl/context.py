@@ -136,6 +136,7 @@ class GLContext:
         bound = ctx.fbo
         fbo.use()
         vao.render(moderngl.TRIANGLES, vertices=3)
+        ctx.finish()  # llvmpipe: the scenes still binned hold their textures until done
         if bound is not None and bound is not fbo:
             bound.use()
 
