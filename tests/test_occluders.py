@@ -8,8 +8,9 @@ occluder's face labels). The detected hard mask must match the tree's pixels wit
 precision and recall >= 0.9 over all photos (a detection on the car counts as right);
 photos no occluder touches must get (almost) nothing. The car is measured apart: its body
 is one flat paint standing 1 m before the wall, so the neighbours mostly see it over the
-same wall points and photo-consistency finds its parallax edges and its window band only
-(recall 0.24 on this sample).
+same wall points and photo-consistency finds its parallax edges and its window band;
+growing them over the contested pixels of their colour finds about half of it (recall
+0.53 on this sample, 0.24 without the growing).
 """
 
 from __future__ import annotations
@@ -89,7 +90,7 @@ def test_detected_mask_matches_the_tree(hard_sample):
     assert precision >= 0.9, (precision, recall)
     assert recall >= 0.9, (precision, recall)
     assert max(clean_photos_hit) < 0.002  # photos without occluders keep (nearly) everything
-    assert car > 20000 and car_found / car >= 0.2, (car, car_found)  # its edges, see above
+    assert car > 20000 and car_found / car >= 0.5, (car, car_found)  # see the module doc
 
 
 def test_score_follows_the_consensus():

@@ -11,17 +11,24 @@ wall itself looks the same in all of them. So, for every photo (the *target*):
    distortion and its depth test), on a reduced grid of the target (long side at most
    ``grid`` pixels; the photos are area-averaged onto it, so JPEG noise and sub-pixel pose
    error fade);
-3. colours are compared as log RGB after a per-pair gain (the median log ratio over the
-   pixels both see: exposure and white balance cancel), the target's pixel against the
-   warped neighbour at the best of the 3 x 3 positions around (small pose error);
+3. colours are compared as log RGB after a per-pair gain and offset (each neighbour's
+   colours mapped onto the target's by matched quantiles, then the median log ratio over
+   the pixels both see: exposure, white balance and veiling glare cancel), the target's
+   pixel against the warped neighbour at the best of the 3 x 3 positions around (small
+   pose error); the brightness part of a difference weighs 0.7, its colour part fully
+   (specular slate and glass change brightness with the view, a tree or a car its
+   colour);
 4. a target pixel is occluded when it disagrees with the best-supported group of
    neighbours that agree with each other there (at least two: the surface the others see
    consistently) and that group is at least as large as the target's own (the target
    and the neighbours agreeing with it), so a wall point that most neighbours see behind
    the occluder stays the target's; where fewer than two neighbours agree nothing is known
-   and the pixel is kept. A 5 x 5 median takes texture speckles out and small regions
-   that detected pixels enclose are filled (an occluder's inside that the neighbours saw
-   the occluder at too).
+   and the pixel is kept. A 5 x 5 median takes texture speckles out;
+5. the detected regions grow over the pixels of their own colour that some neighbour
+   contests (sees another colour at), up to the target's colour edges: a flat-painted
+   car agrees with the neighbours that see it over the same wall points, so step 4 finds
+   only its edges and details; and small regions that detected pixels enclose are filled
+   (an occluder's inside that the neighbours saw the occluder at too).
 
 The result is a soft occlusion per photo, float32 in [0, 1] on the reduced grid
 (``OcclusionMask``; ``full()`` bilinearly up to photo size). Consumers use
@@ -52,7 +59,11 @@ class DetectionSettings:
     (pixels); tol: log-RGB difference (max over channels) above which two views of a
     point disagree (the soft score ramps over [tol / 2, tol * 3 / 2]); max_angle_deg:
     viewing angle beyond which a neighbour is not used; grow: reduced pixels the hard
-    mask is grown by (the occluder's blurred rim)."""
+    mask is grown by (the occluder's blurred rim); lum_weight: weight of the brightness
+    part of a log-RGB difference (the chroma part counts fully; ``occlusion_score``);
+    affine_gain: neighbours matched to the target by a gain and an offset per channel
+    before the log gain (haze, glare); grow_regions: detected regions grown over the
+    contested pixels of their colour (``_grow_regions``: a flat-painted car)."""
 
     neighbours: int = 5
     grid: int = 320
@@ -62,6 +73,9 @@ class DetectionSettings:
     depth_rel_bias: float = 0.02
     depth_abs_bias: float = 0.05
     second_pass: bool = False
+    lum_weight: float = 0.7
+    affine_gain: bool = True
+    grow_regions: bool = True
 
 
 @dataclass(frozen=True, eq=False)
@@ -298,17 +312,59 @@ def _cmax(d: np.ndarray) -> np.ndarray:
     return np.maximum(np.maximum(d[0], d[1]), d[2])
 
 
-def occlusion_score(target: np.ndarray, warped: Sequence[np.ndarray], tol: float
-                    ) -> np.ndarray:
+def _weigh_luminance(logs: np.ndarray, lum_weight: float) -> np.ndarray:
+    """Log RGB (3, ...) with its luminance part (the mean over the channels) scaled by
+    ``lum_weight``: l' = l - (1 - lum_weight) mean(l); 1 leaves it unchanged."""
+    if lum_weight == 1.0:
+        return logs
+    return logs - np.float32(1.0 - lum_weight) * logs.mean(0, keepdims=True)
+
+
+AFFINE_QUANTILES = np.linspace(0.05, 0.95, 10)
+
+
+def _affine_match(rgb: np.ndarray, target: np.ndarray, ok: np.ndarray) -> np.ndarray:
+    """The neighbour's (h, w, 3) linear-in-the-file colours mapped onto the target's by
+    one gain and offset per channel (``g rgb + o``, clipped at 0): least squares over the
+    matched quantiles (5 .. 95 %) of the pixels both see, so an additive haze or glare in
+    one photo (washed-out shadows) cancels as an exposure gain does; the target and the
+    neighbour each sorted, an occluder in a few percent of them moves the fit little."""
+    idx = np.flatnonzero(ok)
+    if idx.size < 64:
+        return rgb
+    idx = idx[::max(1, idx.size // 20000)]
+    a = rgb.reshape(-1, 3)[idx]
+    b = target.reshape(-1, 3)[idx]
+    qa = np.quantile(a, AFFINE_QUANTILES, axis=0)   # (10, 3)
+    qb = np.quantile(b, AFFINE_QUANTILES, axis=0)
+    out = np.empty_like(rgb)
+    for c in range(3):
+        g, o = np.polyfit(qa[:, c], qb[:, c], 1) if np.ptp(qa[:, c]) > 1e-3 else (1.0, 0.0)
+        if not 0.2 <= g <= 5.0:
+            g, o = 1.0, 0.0   # degenerate: the log gain below does the work
+        out[..., c] = np.maximum(g * rgb[..., c] + o, 0.0)
+    return out
+
+
+def occlusion_score(target: np.ndarray, warped: Sequence[np.ndarray], tol: float,
+                    lum_weight: float = 1.0, affine: bool = False,
+                    return_contested: bool = False):
     """Soft occlusion (h, w) in [0, 1] of the target's reduced photo (h, w, 3) in [0, 1]
-    from its neighbours warped into it ((h, w, 4): rgb + valid), see the module doc."""
+    from its neighbours warped into it ((h, w, 4): rgb + valid), see the module doc.
+    ``lum_weight`` scales the brightness part of every log-RGB difference (the chroma part
+    stays): under 1, a point that only looks brighter or darker from another side
+    (specular slate, glass, glare) disagrees less than one whose colour changes.
+    ``affine``: each neighbour's colours first mapped onto the target's by a gain and an
+    offset per channel (``_affine_match``: haze, glare), then the per-pair log gain.
+    ``return_contested``: also return the pixels some neighbour disagrees with the target
+    at (bool) and the target's log RGB (3, h, w) as compared (for ``_grow_regions``)."""
     h, w = target.shape[:2]
     if len(warped) < 2:
         return np.zeros((h, w), np.float32)
     big = np.float32(1e3)
     box = (3, 3)
-    lt = np.ascontiguousarray(np.log(np.moveaxis(cv2.blur(target.astype(np.float32), box),
-                                                  -1, 0) + np.float32(0.02)))
+    tb = cv2.blur(target.astype(np.float32), box)
+    lt = np.ascontiguousarray(np.log(np.moveaxis(tb, -1, 0) + np.float32(0.02)))
     logs, valid = [], []
     for wp in warped:
         ok = wp[..., 3] > 0.5
@@ -317,14 +373,18 @@ def occlusion_score(target: np.ndarray, warped: Sequence[np.ndarray], tol: float
         den = cv2.blur(okf, box)
         ok &= den > 0.99   # the whole window seen: no mixing across occlusion edges
         rgb = num / np.maximum(den, 1e-6)[..., None]
+        if affine:
+            rgb = _affine_match(rgb, tb, ok)
         lj = np.log(np.moveaxis(rgb, -1, 0) + np.float32(0.02))
         idx = np.flatnonzero(ok)
         if idx.size >= 16:  # per-pair gain: median log ratio where both see the surface
             idx = idx[::max(1, idx.size // 20000)]
             diff = lt.reshape(3, -1)[:, idx] - lj.reshape(3, -1)[:, idx]
             lj = lj + np.median(diff, axis=1)[:, None, None].astype(np.float32)
+        lj = _weigh_luminance(lj, lum_weight)
         logs.append(np.ascontiguousarray(np.where(ok[None], lj, big), np.float32))
         valid.append(ok)
+    lt = _weigh_luminance(lt, lum_weight)
     K = len(logs)
     # target vs neighbour, tolerant to a pixel of misregistration: how far the target's
     # log colour lies outside the range the neighbour takes over the 3 x 3 pixels around
@@ -359,7 +419,48 @@ def occlusion_score(target: np.ndarray, warped: Sequence[np.ndarray], tol: float
     # neighbours see behind the occluder stays the target's)
     mine = (d_t < tol).sum(0) + 1
     score = np.where(has & (n >= mine), score, 0.0).astype(np.float32)
-    return cv2.medianBlur(score, MEDIAN)  # speckles of texture detail out, occluders stay
+    score = cv2.medianBlur(score, MEDIAN)  # speckles of texture detail out, occluders stay
+    if not return_contested:
+        return score
+    contested = ((d_t >= tol) & (d_t < big)).any(0)
+    return score, contested, lt
+
+
+def _grow_regions(score: np.ndarray, contested: np.ndarray, lt: np.ndarray, tol: float,
+                  max_factor: float = 6.0) -> np.ndarray:
+    """The score with the detected regions (hard) grown over the pixels of the same
+    object: connected to a detected region through *contested* pixels (some neighbour
+    sees another colour there) without crossing a colour edge of the target (its log-RGB
+    3 x 3 range over ``tol`` in some channel). A flat-painted occluder (a car's body)
+    agrees with the neighbours that see it over the same wall points, so only its edges
+    and details are detected; the rest of it is contested by the photos that see the wall
+    behind, and its colour is continuous. A grown component larger than ``max_factor``
+    times the detection it starts from is not taken (a leak onto a contested surface)."""
+    hard = score >= HARD_THRESHOLD
+    if not hard.any():
+        return score
+    kernel = np.ones((3, 3), np.uint8)
+    edge = np.zeros(score.shape, bool)
+    for c in range(lt.shape[0]):
+        rng = cv2.dilate(lt[c], kernel) - cv2.erode(lt[c], kernel)
+        edge |= rng > tol
+    free = (contested & ~edge) | hard
+    n, lab = cv2.connectedComponents(free.astype(np.uint8), connectivity=4)
+    seeds = np.bincount(lab[hard], minlength=n)
+    size = np.bincount(lab.ravel(), minlength=n)
+    take = (seeds > 0) & (size <= max_factor * np.maximum(seeds, 1))
+    take[0] = False
+    out = score.copy()
+    for c in np.flatnonzero(take):   # the grown part must have the seeds' colour
+        comp = lab == c
+        new = comp & ~hard
+        if not new.any():
+            continue
+        seed_col = np.median(lt[:, comp & hard], axis=1)
+        new_col = np.median(lt[:, new], axis=1)
+        if np.abs(seed_col - new_col).max() < tol:
+            out[new] = 1.0
+    return out
 
 
 def _fill_holes(score: np.ndarray, max_fraction: float = 0.02) -> np.ndarray:
@@ -445,8 +546,12 @@ def detect_occluders(gl: GLContext, cameras: Sequence[Camera], face_normals: np.
         warper.set_target(pos, nrm)
         warped = [warper.warp(cameras[j], int(j), depths[j].shape[::-1], factors[j], origin)
                   for j in neigh[i]]
-        score = occlusion_score(smalls[i], warped, settings.tol)
+        res = occlusion_score(smalls[i], warped, settings.tol, settings.lum_weight,
+                              settings.affine_gain, return_contested=True)
+        score, contested, lt = res if isinstance(res, tuple) else (res, None, None)
         score[~ok] = 0.0
+        if settings.grow_regions and contested is not None:
+            score = _grow_regions(score, contested & ok, lt, settings.tol)
         return _fill_holes(score)
 
     try:
