@@ -94,15 +94,26 @@ def bench_sceaux(holdouts: list[int], mesh_name: str) -> None:
     full = load_scene(SCEAUX / mesh_name, SCEAUX / "sparse", SCEAUX / "images")
     gl = get_context()
     from gltex.io.photos import load_photo
+    from gltex.zbuffer.occluders import mesh_occluder_masks
 
+    # the held-out photos' own occluders, detected from their neighbours among all photos:
+    # "clear" scores only the pixels where the held-out photo itself sees the surface
+    t0 = time.perf_counter()
+    own, _ = mesh_occluder_masks(gl, full.mesh.vertices, full.mesh.faces, full.cameras,
+                                 lambda i: load_photo(full.photo_path(full.cameras[i])),
+                                 origin=full.origin)
     print(f"\nSceaux leave-one-out, {mesh_name} ({full.mesh.n_faces} triangles), "
-          f"PSNR/SSIM inside the mesh silhouette of the held-out photo")
-    print(f"{'held out':10} {'mode':10} {'PSNR dB':>8} {'SSIM':>6} {'time s':>7} {'cpu s':>6}")
+          f"PSNR/SSIM inside the mesh silhouette of the held-out photo; clear: PSNR where "
+          f"the held-out photo's own detection ({time.perf_counter() - t0:.1f} s for all) "
+          f"sees no occluder")
+    print(f"{'held out':10} {'mode':10} {'PSNR dB':>8} {'SSIM':>6} {'clear':>6} "
+          f"{'own occ':>8} {'time s':>7} {'cpu s':>6}")
     for k in holdouts:
         held = full.cameras[k]
         rest = [c for i, c in enumerate(full.cameras) if i != k]
         scene = Scene(full.mesh, rest, full.image_dir, full.origin)
         photo = load_photo(full.photo_path(held)).astype(np.float32) / 255.0
+        clear = own[k].keep_mask(1)
         for name, run in MODES.items():
             t0, c0 = time.perf_counter(), time.process_time()
             res = run(scene, gl)
@@ -111,7 +122,10 @@ def bench_sceaux(holdouts: list[int], mesh_name: str) -> None:
             pred = out.rgb.astype(np.float32) / 255.0
             mask = out.mask
             print(f"{held.name:10} {name:10} {psnr_after_gain(pred, photo, mask):8.2f} "
-                  f"{ssim(pred, photo, mask):6.3f} {dt:7.1f} {cpu:6.1f}", flush=True)
+                  f"{ssim(pred, photo, mask):6.3f} "
+                  f"{psnr_after_gain(pred, photo, mask & clear):6.2f} "
+                  f"{(mask & ~clear).sum() / max(mask.sum(), 1):8.2%} {dt:7.1f} {cpu:6.1f}",
+                  flush=True)
 
 
 def main() -> None:
