@@ -317,7 +317,8 @@ def _weigh_luminance(logs: np.ndarray, lum_weight: float) -> np.ndarray:
     ``lum_weight``: l' = l - (1 - lum_weight) mean(l); 1 leaves it unchanged."""
     if lum_weight == 1.0:
         return logs
-    return logs - np.float32(1.0 - lum_weight) * logs.mean(0, keepdims=True)
+    mean = (logs[0] + logs[1] + logs[2]) * np.float32((1.0 - lum_weight) / 3.0)
+    return logs - mean[None]
 
 
 AFFINE_QUANTILES = np.linspace(0.05, 0.95, 10)
@@ -332,7 +333,7 @@ def _affine_match(rgb: np.ndarray, target: np.ndarray, ok: np.ndarray) -> np.nda
     idx = np.flatnonzero(ok)
     if idx.size < 64:
         return rgb
-    idx = idx[::max(1, idx.size // 20000)]
+    idx = idx[::max(1, idx.size // 5000)]   # 5000 samples pin 10 quantiles down
     a = rgb.reshape(-1, 3)[idx]
     b = target.reshape(-1, 3)[idx]
     qa = np.quantile(a, AFFINE_QUANTILES, axis=0)   # (10, 3)
