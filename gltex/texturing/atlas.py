@@ -179,8 +179,10 @@ def _median_per_group(group: np.ndarray, values: np.ndarray, n_groups: int) -> n
 
 def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
                     cycles: int = 3) -> tuple[np.ndarray, list[float]]:
-    """Minimise the Potts energy; returns labels (n_faces,) (-1 where no photo is
-    feasible) and the energy after each cycle (non-increasing)."""
+    """Minimise the Potts energy by alpha-expansion, at most ``cycles`` passes over the
+    labels, ending early after a pass that changes no label (a local minimum: later
+    passes would give the same); returns labels (n_faces,) (-1 where no photo is
+    feasible) and the energy after each accepted move (non-increasing)."""
     import maxflow
 
     n, n_labels = costs.shape
@@ -237,6 +239,7 @@ def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
     u_cur = unary(labels)
     history = [energy(labels, u_cur)]
     for _ in range(cycles):
+        changed = False  # a cycle that changes no label leaves a local minimum: stop
         for alpha in range(n_labels):
             e0 = u_cur
             e1 = unary_alpha(alpha)
@@ -272,23 +275,28 @@ def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
             u_new = np.where(new != labels, e1, u_cur)
             e_new = energy(new, u_new)
             if e_new <= history[-1] + 1e-9:
+                changed |= not np.array_equal(new, labels)
                 labels, u_cur = new, u_new
                 history.append(e_new)
+        if not changed:
+            break
     return labels, history
 
 
 def choose_photos(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
                   faces: np.ndarray, *, mesh: Mesh, gains: np.ndarray,
                   centroid_obs: ColourObservations | None = None, smoothness: float = 1.0,
-                  deviation: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None):
+                  deviation: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
+                  cycles: int = 3):
     """The MRF choice of one photo per triangle: (labels (m,), energies, face edges).
-    ``deviation``: ``colour_deviation(centroid_obs, gains, ...)`` if already computed."""
+    ``deviation``: ``colour_deviation(centroid_obs, gains, ...)`` if already computed;
+    ``cycles``: alpha-expansion passes at most (``alpha_expansion``)."""
     if smoothness < 0:
         raise InputError(f"smoothness must be >= 0, got {smoothness}")
     costs = data_costs(vis, centroid_obs, gains, cameras=cameras, vertices=vertices,
                        faces=faces, deviation=deviation)
     edges = face_adjacency(mesh)
-    labels, history = alpha_expansion(costs, edges, smoothness)
+    labels, history = alpha_expansion(costs, edges, smoothness, cycles=cycles)
     return labels, history, edges
 
 

@@ -121,6 +121,14 @@ class LayoutPlan:
     extra: dict
 
 
+# alpha-expansion passes for façade mode's anchors (the photo each texel's robust blend is
+# checked against): Sceaux mesh.ply has converged after 2 (the same labels as 3),
+# mesh_refine.ply's energy is within 0.09 % of 3 passes' and its held-out 00003.jpg
+# 20.932 dB against 20.929 dB, for two thirds of the graph cuts (3 passes: 27 cuts of
+# 175k triangles, 6.5 s)
+ANCHOR_CYCLES = 2
+
+
 def plan_layout(scene: Scene, seg: FacadeSegmentation, vis, gains: np.ndarray,
                 centroid_obs: ColourObservations, options: TextureOptions, capacity: int
                 ) -> LayoutPlan:
@@ -140,7 +148,8 @@ def plan_layout(scene: Scene, seg: FacadeSegmentation, vis, gains: np.ndarray,
         if options.robust:
             anchor, _, _ = choose_photos(vis, cameras, vertices, faces, mesh=mesh, gains=gains,
                                          centroid_obs=centroid_obs,
-                                         smoothness=options.smoothness, deviation=deviation)
+                                         smoothness=options.smoothness, deviation=deviation,
+                                         cycles=ANCHOR_CYCLES)
         layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
                                              gsd=options.gsd, page_size=options.page_size,
                                              max_texels=options.max_texels, suspect=suspect,
