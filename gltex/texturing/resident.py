@@ -63,12 +63,14 @@ from gltex.texturing.facade_layout import PAD
 from gltex.texturing.rect_update import (Decision, RectState, composite, decide, dirty_windows,
                                        fill_rect_fast, make_state, moved, refill_changed, scaled)
 from gltex.texturing.resample import resample_pages
+from gltex.texturing.threads import Prefetch
 from gltex.zbuffer import CullingOptions, LabelDepthRenderer, Visibility, compute_visibility
 from gltex.zbuffer.culling import face_geometry
 from gltex.zbuffer.occluders import (DetectionSettings, OcclusionMask, detect_occluders,
                                      save_occlusion_masks)
 from gltex.zbuffer.products import is_panoramic, panoramic_buffers
 
+PREFETCH_PHOTOS = 2  # photos the visibility pass decodes ahead of the one it renders
 DEFAULT_GAIN_TOLERANCE = 0.006  # relative spread: +-0.3 %, under 0.8 of a level at 255
 
 
@@ -286,10 +288,11 @@ class ResidentScene:
         cam = self._cameras[i]
         return self._cache.get(self._scene.photo_path(cam), cam.intrinsics.size)
 
-    def _layer_photo(self, i: int) -> np.ndarray:
-        """Photo i for its resampling layer: RGB, or RGBA whose alpha is the soft weight
-        of the detected occlusion (255 = clear; resample.frag multiplies it in)."""
-        rgb = self._photo(i)
+    def _layer_photo(self, i: int, rgb: np.ndarray | None = None) -> np.ndarray:
+        """Photo i (``rgb``, when the caller has it decoded) for its resampling layer:
+        RGB, or RGBA whose alpha is the soft weight of the detected occlusion (255 =
+        clear; resample.frag multiplies it in)."""
+        rgb = self._photo(i) if rgb is None else rgb
         occ = None if self._occlusion is None else self._occlusion[i]
         if occ is None or not (occ.small > 0).any():
             return rgb
@@ -412,25 +415,30 @@ class ResidentScene:
 
         def on_buffers(j, cam, buf):
             i = which[j]
+            rgb = photos.take(j)
             obs = ColourObservations(*self._obs_points)
             cobs = ColourObservations(*self._cobs_points)
             keep = held.pop(j, None)
             # labels are 0 where masked; the observations' 3x3 windows need one more pixel
             labels = observation_labels(buf.labels, keep)
             if opts.colour_adjust:
-                obs.add(i, cam, labels, self._photo(i))
-            cobs.add(i, cam, labels, self._photo(i))
+                obs.add(i, cam, labels, rgb)
+            cobs.add(i, cam, labels, rgb)
             chunks[i] = ((tuple(obs.photo), tuple(obs.point), tuple(obs.rgb)),
                          (tuple(cobs.photo), tuple(cobs.point), tuple(cobs.rgb)))
             # the depth is already 0 where masked: resampling_depth grows that by a pixel,
             # as _depth does for the layer
-            layers.put(i, self._layer_photo(i), resampling_depth(buf.depth, keep))
-        vis = compute_visibility(self.gl, self._vertices, self._faces, cams,
-                                 origin=self._scene.origin, facade_of_face=self._facade_of_face,
-                                 options=CullingOptions(max_angle_deg=opts.max_angle_deg),
-                                 with_depth=True, on_buffers=on_buffers,
-                                 occluders=self._scene.occluder_geometry,
-                                 masks=None if mask_of is None else mask, progress=progress)
+            layers.put(i, self._layer_photo(i, rgb), resampling_depth(buf.depth, keep))
+        # the next photos decode on the thread pool while GL renders this one's buffers
+        with Prefetch(self._photo, which, PREFETCH_PHOTOS) as photos:
+            vis = compute_visibility(self.gl, self._vertices, self._faces, cams,
+                                     origin=self._scene.origin,
+                                     facade_of_face=self._facade_of_face,
+                                     options=CullingOptions(max_angle_deg=opts.max_angle_deg),
+                                     with_depth=True, on_buffers=on_buffers,
+                                     occluders=self._scene.occluder_geometry,
+                                     masks=None if mask_of is None else mask,
+                                     progress=progress)
         counts = vis.pixel_counts.tocsr()
         for j, i in enumerate(which):
             row = counts.getrow(j)
