@@ -64,6 +64,11 @@ class AdjustResult:
     intrinsics_std (c, 8) with self-calibration; rejected observations; tie_kept (m,) bool
     and tie_residual_px (m,): each tie observation's reprojection error (px) at the
     solution, rejected ones included; iterations: residual evaluations of all the solves.
+    panoramas: the adjusted panoramic line cameras (world frame) of a joint adjustment
+    (``AdjustProblem.panoramas``), their line self-calibrated; panorama_std: per panorama
+    the a-posteriori standard deviations of its parameters ``panorama_names`` (w_x, w_y,
+    w_z in rad about the stage axes, C_x, C_y, C_z in m, then the calibrated intrinsics
+    in their units); rms["pano"] their reprojection RMS (px).
     """
 
     cameras: list[Camera]
@@ -84,6 +89,9 @@ class AdjustResult:
     iterations: int
     seconds: float
     counts: dict = field(default_factory=dict)
+    panoramas: list = field(default_factory=list)
+    panorama_std: list = field(default_factory=list)
+    panorama_names: tuple = ()
 
 
 def _solve(model: ResidualModel, x0: np.ndarray, max_nfev: int,
@@ -123,7 +131,7 @@ def _irls(model: ResidualModel, x: np.ndarray, opt, iterations: int = 10):
     for _ in range(iterations):
         blocks = model.blocks(x)
         weights = {}
-        for kind in ("tie", "gcp_image", "line"):
+        for kind in ("tie", "gcp_image", "line", "pano"):
             r = blocks[kind]
             norms = np.linalg.norm(r.reshape(len(r), -1), axis=1) if len(r) else np.zeros(0)
             weights[kind] = robust_weight((norms / opt.loss_scale) ** 2, opt.loss)
@@ -157,14 +165,14 @@ def adjust(problem: AdjustProblem, options: AdjustOptions | None = None,
     sigmas = Sigmas(opt.tie_sigma_px, opt.gcp_sigma_px)
     gauge = not p.has_datum
     keep = {"tie": np.ones(len(p.tie_photo), bool), "gcp_image": np.ones(len(p.gcp_photo), bool),
-            "line": np.ones(len(p.line_photo), bool)}
+            "line": np.ones(len(p.line_photo), bool), "pano": np.ones(len(p.pano_index), bool)}
     rejected: list[Rejected] = []
     x = initial_vector(p, layout)
     iterations = 0
 
     def make():
         return ResidualModel(p, layout, sigmas, keep["tie"], keep["gcp_image"], keep["line"],
-                             gauge)
+                             gauge, keep["pano"])
 
     _check_initial(p, make(), x)
     sol = _solve(make(), x, opt.max_nfev, opt.jacobian)   # plain least squares brings x near
@@ -197,14 +205,17 @@ def _check_initial(p: AdjustProblem, model: ResidualModel, x: np.ndarray):
     """Initial residuals must be finite: a point on a camera's centre plane (depth 0) or
     a NaN in the input would stop the solver with an unhelpful message."""
     blocks = model.blocks(x)
-    for kind, photo in (("tie", p.tie_photo[model.tie]), ("gcp_image", p.gcp_photo[model.gcp]),
-                        ("line", p.line_photo[model.line])):
+    photos, panos = [c.name for c in p.photos], [c.name for c in p.panoramas]
+    for kind, photo, who in (("tie", p.tie_photo[model.tie], photos),
+                             ("gcp_image", p.gcp_photo[model.gcp], photos),
+                             ("line", p.line_photo[model.line], photos),
+                             ("pano", p.pano_index[model.pano], panos)):
         if len(photo) == 0:
             continue
         r = blocks[kind].reshape(len(photo), -1)
         bad = ~np.all(np.isfinite(r), axis=1)
         if bad.any():
-            names = sorted({p.photos[i].name for i in photo[bad]})
+            names = sorted({who[i] for i in photo[bad]})
             raise InputError(f"{int(bad.sum())} {kind} observations cannot be projected with "
                              f"the initial poses (point at depth 0 or NaN) in photos "
                              f"{', '.join(names[:5])}")
@@ -218,14 +229,18 @@ def _reject(p, model, blocks, keep, opt, sigmas, rejected) -> int:
     # one observation per tie point / GCP / (line, photo) and round: a gross error smears
     # into the other observations of its point until it is removed (data snooping)
     group = {"tie": p.tie_point, "gcp_image": p.gcp_index,
-             "line": p.line_index * max(p.n_photos, 1) + p.line_photo}
+             "line": p.line_index * max(p.n_photos, 1) + p.line_photo,
+             "pano": p.pano_point}
+    photos, panos = p.photos, p.panoramas
     specs = (("tie", model.tie, p.tie_photo, lambda k: str(p.point_ids[p.tie_point[k]]),
-              sigmas.tie_px, 2),
+              sigmas.tie_px, 2, photos),
              ("gcp_image", model.gcp, p.gcp_photo, lambda k: p.gcp_ids[p.gcp_index[k]],
-              sigmas.gcp_px, 2),
+              sigmas.gcp_px, 2, photos),
              ("line", model.line, p.line_photo, lambda k: p.line_ids[p.line_index[k]],
-              None, 1))
-    for kind, idx, photo, ident, sigma_px, dim in specs:
+              None, 1, photos),
+             ("pano", model.pano, p.pano_index, lambda k: str(p.point_ids[p.pano_point[k]]),
+              p.pano_sigma_px, 2, panos))
+    for kind, idx, photo, ident, sigma_px, dim, cams in specs:
         r = blocks[kind]
         if len(idx) == 0:
             continue
@@ -235,7 +250,7 @@ def _reject(p, model, blocks, keep, opt, sigmas, rejected) -> int:
             k = idx[j]
             s = sigma_px if sigma_px is not None else p.line_sigma_px[p.line_index[k]]
             keep[kind][k] = False
-            rejected.append(Rejected(kind, p.photos[photo[k]].name, ident(k),
+            rejected.append(Rejected(kind, cams[photo[k]].name, ident(k),
                                      float(norms[j] * s)))
             new += 1
     return new
@@ -254,9 +269,11 @@ def _worst_per_group(norms: np.ndarray, limit: float, group: np.ndarray) -> np.n
 def _drop_short_tracks(p: AdjustProblem, keep: dict):
     """Tie points left with fewer than 2 kept observations are not adjusted (their last
     observation carries no information and would leave the point undetermined)."""
-    kept = keep["tie"]
-    n = np.bincount(p.tie_point[kept], minlength=len(p.points))
+    kept, kept_pano = keep["tie"], keep["pano"]
+    n = (np.bincount(p.tie_point[kept], minlength=len(p.points))
+         + np.bincount(p.pano_point[kept_pano], minlength=len(p.points)))
     keep["tie"] = kept & (n[p.tie_point] >= 2)
+    keep["pano"] = kept_pano & (n[p.pano_point] >= 2)
 
 
 def _result(p, layout, model, sol, x, blocks, keep, rejected, gauge, opt, iterations, seconds
@@ -281,6 +298,10 @@ def _result(p, layout, model, sol, x, blocks, keep, rejected, gauge, opt, iterat
             r = r * p.gcp_sigma[:, None]
         elif kind == "gps":
             r = r * p.gps_sigma
+        elif kind == "pano":
+            r = r * p.pano_sigma_px
+        elif kind == "surface":
+            r = r * p.surf_sigma_m
         else:
             r = r * scale[kind]
         rms[kind] = float(np.sqrt(np.mean(np.sum(r.reshape(len(r), -1) ** 2, axis=1))))
@@ -293,6 +314,7 @@ def _result(p, layout, model, sol, x, blocks, keep, rejected, gauge, opt, iterat
     pos_std = np.full((n, 3), np.nan)
     att_std = np.full((n, 3), np.nan)
     intr_std = None
+    pano_std = [np.full(layout.n_pano, np.nan) for _ in p.panoramas]
     if opt.covariance and redundancy > 0:
         cov = reduced_covariance(J, layout.point0, layout.gcp0, sigma0)
         d = np.sqrt(np.clip(np.diag(cov), 0, None))
@@ -303,18 +325,28 @@ def _result(p, layout, model, sol, x, blocks, keep, rejected, gauge, opt, iterat
         pos_std[unobserved] = np.nan
         if layout.self_calibrate:
             m = layout.point0 + 3 * layout.n_gcps
-            intr_std = d[m:].reshape(-1, len(INTR_NAMES))
+            intr_std = d[m:m + len(INTR_NAMES) * layout.n_cams].reshape(-1, len(INTR_NAMES))
+        if layout.n_panos:
+            m = layout.pano0 - 3 * layout.n_points       # the points are not in cov
+            pano_std = list(d[m:m + layout.n_pano * layout.n_panos]
+                            .reshape(layout.n_panos, layout.n_pano))
     counts = {"photos": n, "tie_points": int(len(np.unique(p.tie_point[keep["tie"]]))),
               "tie_observations": int(keep["tie"].sum()),
               "gcp_observations": int(keep["gcp_image"].sum()), "gcps": len(p.gcp_ids),
               "line_points": int(keep["line"].sum()), "lines": len(p.line_ids),
               "gps_priors": int(len(p.gps_photo)), "parameters": int(active.sum())}
+    if p.panoramas:
+        counts["panoramas"] = len(p.panoramas)
+        counts["panorama_observations"] = int(keep["pano"].sum())
+    panoramas = [c.with_pose(Pose.from_center(c.pose.R, c.center + p.origin))
+                 for c in model.panoramas_at(x)]
     every = ResidualModel(p, layout, model.sigmas)          # all observations, unweighted
     tie_px = np.linalg.norm(every.blocks(x)["tie"], axis=1) * model.sigmas.tie_px
     return AdjustResult(cams, X + p.origin, p.point_ids.copy(), G + p.origin, intr, rms,
                         sigma0, redundancy, pos_std, att_std, intr_std, rejected,
                         keep["tie"].copy(), tie_px, "inner constraints (7-DoF gauge)" if gauge else
-                        _datum_name(p), iterations, seconds, counts)
+                        _datum_name(p), iterations, seconds, counts, panoramas, pano_std,
+                        ("w_x", "w_y", "w_z", "C_x", "C_y", "C_z", *layout.pano_names))
 
 
 def _datum_name(p: AdjustProblem) -> str:

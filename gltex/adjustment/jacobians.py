@@ -130,6 +130,44 @@ def _line_block(model, T, row0, x):
         T.add(row0, 1, L.intr_cols(cam), d_i[:, None, :])
 
 
+def _pano_block(model, T, row0, x, X):
+    """Rows of the panoramic block: ``PanoramicCamera.jacobians`` (pose at w = 0 of the
+    current camera, carried to the block's ``w`` by the left Jacobian, as in
+    gltex.adjustment.panoramic), the calibrated intrinsics' columns and the points'."""
+    from gltex.panoramic import INTRINSIC_NAMES
+
+    p, L = model.p, model.layout
+    v = model.pano
+    if len(v) == 0:
+        return
+    pano, point = p.pano_index[v], p.pano_point[v]
+    scale = _scale(model, "pano", len(v)) / p.pano_sigma_px
+    idx = [INTRINSIC_NAMES.index(n) for n in L.pano_names]
+    for j, cam in enumerate(model.panoramas_at(x)):
+        sel = np.flatnonzero(pano == j)
+        if len(sel) == 0:
+            continue
+        _, J_pose, J_intr, J_pts = cam.jacobians(X[point[sel]])
+        w = x[L.pano_cols(np.array([j]))[0, :3]]
+        Jl = left_jacobian(w[None])[0]
+        Jc = np.concatenate([J_pose[:, :, :3] @ Jl, J_pose[:, :, 3:], J_intr[:, :, idx]], 2)
+        s = scale[sel][:, None, None]
+        cols = L.pano_cols(np.full(len(sel), j))
+        rows = row0 + 2 * sel  # a panorama's observations need not be contiguous
+        _add_rows(T, rows, cols, s * Jc)
+        _add_rows(T, rows, L.point_cols(point[sel]), s * J_pts)
+
+
+def _add_rows(T, rows: np.ndarray, cols: np.ndarray, vals: np.ndarray):
+    """Like ``_Triplets.add`` for observations at rows ``rows`` (m,) (2 rows each:
+    rows, rows + 1), columns (m, k), values (m, 2, k)."""
+    k = cols.shape[1]
+    r = rows[:, None] + np.arange(2)                                       # (m, 2)
+    T.rows.append(np.repeat(r[:, :, None], k, 2).ravel())
+    T.cols.append(np.repeat(cols[:, None, :], 2, 1).ravel())
+    T.vals.append(vals.ravel())
+
+
 def analytic_jacobian(model: ResidualModel, x: np.ndarray):
     """(n_rows, n_params) CSR Jacobian of ``model(x)``."""
     p, L, s = model.p, model.layout, model.sigmas
@@ -148,6 +186,10 @@ def analytic_jacobian(model: ResidualModel, x: np.ndarray):
         T.add(br["gcp"].start, 3, L.gcp_cols(np.arange(ng)),
               np.eye(3)[None] / p.gcp_sigma[:, None, None])
     _line_block(model, T, br["line"].start, x)
+    _pano_block(model, T, br["pano"].start, x, X)
+    if len(p.surf_point):
+        T.add(br["surface"].start, 1, L.point_cols(p.surf_point),
+              p.surf_plane[:, None, :3] / p.surf_sigma_m)
     nh = len(p.gps_photo)
     if nh:
         T.add(br["gps"].start, 3, L.photo_cols(p.gps_photo)[:, 3:],

@@ -13,6 +13,10 @@ Parameter blocks (see `ParameterLayout`):
     gcp     3 per ground control point: ``X - origin`` (m), tied to its survey value by a
             prior of standard deviation ``sigma``.
     intr    8 per camera (only with self-calibration): fx, fy, cx, cy (px), k1, k2, p1, p2.
+    pano    per panoramic line camera (gltex.panoramic): ``w`` (3, rad, as a photo's),
+            the stage centre ``C - origin`` (3, m), then its ``pano_calibrate``
+            intrinsics (self-calibration of the line; gltex.panoramic.INTRINSIC_NAMES
+            order as given).
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ import numpy as np
 
 from gltex.camera import Camera, Intrinsics
 from gltex.errors import InputError
+from gltex.panoramic import SELF_CALIBRATION
 
 INTR_NAMES = ("fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2")
 
@@ -40,6 +45,13 @@ class AdjustProblem:
     line_ids, line_endpoints (l, 2, 3) relative to origin, line_sigma_px (l,);
     line_photo, line_index (q,) and line_xy (q, 2) px: points measured along the lines.
     gps_photo (h,), gps_xyz (h, 3) relative to origin, gps_sigma (h, 3) m.
+    panoramas: panoramic line cameras (gltex.panoramic.PanoramicCamera, world frame)
+    adjusted with the photos; pano_index, pano_point (r,) int and pano_xy (r, 2) px
+    (column, row): their observations of the tie points, pano_sigma_px their standard
+    deviation; pano_calibrate: the line's intrinsics adjusted (every panorama).
+    surf_point (s,) int and surf_plane (s, 4) (unit normal, offset: n . X = d for X
+    relative to origin): tie points held on the model's surface (the plane of the mesh
+    triangle they were found on) with the standard deviation surf_sigma_m (m).
     """
 
     origin: np.ndarray
@@ -66,6 +78,15 @@ class AdjustProblem:
     gps_photo: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     gps_xyz: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     gps_sigma: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    panoramas: list = field(default_factory=list)
+    pano_index: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    pano_point: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    pano_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    pano_sigma_px: float = 1.0
+    pano_calibrate: tuple = SELF_CALIBRATION
+    surf_point: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    surf_plane: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
+    surf_sigma_m: float = 0.01
 
     @property
     def n_photos(self) -> int:
@@ -96,6 +117,8 @@ class AdjustProblem:
         gk = pmap[self.gcp_photo] >= 0
         lk = pmap[self.line_photo] >= 0
         hk = pmap[self.gps_photo] >= 0
+        vk = qmap[self.pano_point] >= 0
+        sk = qmap[self.surf_point] >= 0
         return AdjustProblem(
             self.origin, [self.photos[i] for i in photo_idx], self.intrinsics,
             self.camera_of_photo[photo_idx], self.points[point_idx], self.point_ids[point_idx],
@@ -103,7 +126,10 @@ class AdjustProblem:
             self.gcp_ids, self.gcp_xyz, self.gcp_sigma, pmap[self.gcp_photo[gk]],
             self.gcp_index[gk], self.gcp_xy[gk], self.line_ids, self.line_endpoints,
             self.line_sigma_px, pmap[self.line_photo[lk]], self.line_index[lk],
-            self.line_xy[lk], pmap[self.gps_photo[hk]], self.gps_xyz[hk], self.gps_sigma[hk])
+            self.line_xy[lk], pmap[self.gps_photo[hk]], self.gps_xyz[hk], self.gps_sigma[hk],
+            list(self.panoramas), self.pano_index[vk], qmap[self.pano_point[vk]],
+            self.pano_xy[vk], self.pano_sigma_px, self.pano_calibrate,
+            qmap[self.surf_point[sk]], self.surf_plane[sk], self.surf_sigma_m)
 
 
 def build_problem(model, gcps=None, lines=None, gps=None, *, origin=None,

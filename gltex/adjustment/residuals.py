@@ -10,6 +10,11 @@ Gaussian when the sigmas are right). Blocks, in the order they appear in the vec
     line       1 per point measured along a control line: distance (px) of the undistorted
                point to the projection of the 3D line, i.e. the coplanarity of the pixel
                ray with the plane through the camera centre and the line.
+    pano       2 per panorama observation of a tie point: projected (column, row) -
+               measured pixel of a panoramic line camera (gltex.panoramic, its line
+               self-calibrated with ``AdjustProblem.pano_calibrate``).
+    surface    1 per tie point held on the model: its distance (m) to the plane of the
+               mesh triangle it was found on (``AdjustProblem.surf_*``).
     gps        3 per GPS prior: adjusted - measured camera centre (m).
     gauge      7 (only without any datum): centroid, rotation and scale of the camera centres
                held at their initial values (inner constraints).
@@ -75,7 +80,11 @@ class ParameterLayout:
         self.point0 = 6 * self.n_photos
         self.gcp0 = self.point0 + 3 * self.n_points
         self.intr0 = self.gcp0 + 3 * self.n_gcps
-        self.size = self.intr0 + N_INTR * self.n_cams
+        self.n_panos = len(problem.panoramas)
+        self.pano_names = tuple(problem.pano_calibrate)
+        self.n_pano = 6 + len(self.pano_names)        # parameters per panorama
+        self.pano0 = self.intr0 + N_INTR * self.n_cams
+        self.size = self.pano0 + self.n_pano * self.n_panos
 
     def photo_cols(self, photo: np.ndarray) -> np.ndarray:
         return self.photo0 + 6 * photo[:, None] + np.arange(6)
@@ -89,6 +98,9 @@ class ParameterLayout:
     def intr_cols(self, cam: np.ndarray) -> np.ndarray:
         return self.intr0 + N_INTR * cam[:, None] + np.arange(N_INTR)
 
+    def pano_cols(self, pano: np.ndarray) -> np.ndarray:
+        return self.pano0 + self.n_pano * pano[:, None] + np.arange(self.n_pano)
+
 
 def initial_vector(problem: AdjustProblem, layout: ParameterLayout) -> np.ndarray:
     x = np.zeros(layout.size)
@@ -97,8 +109,12 @@ def initial_vector(problem: AdjustProblem, layout: ParameterLayout) -> np.ndarra
     x[layout.point0:layout.gcp0] = problem.points.ravel()
     x[layout.gcp0:layout.intr0] = problem.gcp_xyz.ravel()
     if layout.n_cams:
-        x[layout.intr0:] = np.array([[i.fx, i.fy, i.cx, i.cy, *i.dist[:4]]
-                                     for i in problem.intrinsics]).ravel()
+        x[layout.intr0:layout.pano0] = np.array([[i.fx, i.fy, i.cx, i.cy, *i.dist[:4]]
+                                                 for i in problem.intrinsics]).ravel()
+    for j, cam in enumerate(problem.panoramas):
+        x[layout.pano_cols(np.array([j]))[0]] = np.concatenate([
+            np.zeros(3), cam.center - problem.origin,
+            cam.intrinsics.vector(layout.pano_names)])
     return x
 
 
@@ -110,7 +126,8 @@ class ResidualModel:
     """
 
     def __init__(self, problem: AdjustProblem, layout: ParameterLayout, sigmas: Sigmas,
-                 keep_tie=None, keep_gcp=None, keep_line=None, gauge: bool = False):
+                 keep_tie=None, keep_gcp=None, keep_line=None, gauge: bool = False,
+                 keep_pano=None):
         p = problem
         self.p, self.layout, self.sigmas, self.gauge = p, layout, sigmas, gauge
         self.R0 = np.array([c.pose.R for c in p.photos])
@@ -123,6 +140,8 @@ class ResidualModel:
                                   else keep_gcp)
         self.line = np.flatnonzero(np.ones(len(p.line_photo), bool) if keep_line is None
                                    else keep_line)
+        self.pano = np.flatnonzero(np.ones(len(p.pano_index), bool) if keep_pano is None
+                                   else keep_pano)
         if len(self.line) and not layout.self_calibrate:
             self.line_u = self._undistort_lines(self.K0, self.D0)  # fixed intrinsics
         dC = self.C0 - self.C0.mean(0)
@@ -141,13 +160,39 @@ class ResidualModel:
         X = x[L.point0:L.gcp0].reshape(-1, 3)
         G = x[L.gcp0:L.intr0].reshape(-1, 3)
         if L.self_calibrate:
-            intr = x[L.intr0:].reshape(-1, N_INTR)
+            intr = x[L.intr0:L.pano0].reshape(-1, N_INTR)
             K = intr[:, :4]
             D = self.D0.copy()
             D[:, :4] = intr[:, 4:]
         else:
             K, D = self.K0, self.D0
         return R, C, X, G, K, D
+
+    def panoramas_at(self, x: np.ndarray) -> list:
+        """The panoramic cameras at ``x``, in the origin-relative frame (they project
+        origin-relative points)."""
+        from gltex.camera import Pose
+        from gltex.panoramic import PanoramicCamera
+
+        L, out = self.layout, []
+        for j, cam in enumerate(self.p.panoramas):
+            c = x[L.pano_cols(np.array([j]))[0]]
+            R = rotation_from_vector(c[None, :3])[0] @ cam.pose.R
+            intr = cam.intrinsics.with_vector(c[6:], L.pano_names)
+            out.append(PanoramicCamera(intr, Pose.from_center(R, c[3:6]), cam.name))
+        return out
+
+    def _pano_residuals(self, x: np.ndarray, X: np.ndarray) -> np.ndarray:
+        p, v = self.p, self.pano
+        out = np.zeros((len(v), 2))
+        if len(v) == 0:
+            return out
+        pano, point = p.pano_index[v], p.pano_point[v]
+        for j, cam in enumerate(self.panoramas_at(x)):
+            sel = np.flatnonzero(pano == j)
+            if len(sel):
+                out[sel] = cam.project(X[point[sel]]) - p.pano_xy[v[sel]]
+        return out / p.pano_sigma_px
 
     def _project(self, R, C, K, D, photo, Xrel):
         cam = self.p.camera_of_photo[photo]
@@ -194,6 +239,10 @@ class ResidualModel:
             out["line"] = d * 0.5 * (k[:, 0] + k[:, 1]) / p.line_sigma_px[p.line_index[q]]
         else:
             out["line"] = np.zeros(0)
+        out["pano"] = self._pano_residuals(x, X)
+        pl = p.surf_plane
+        out["surface"] = ((np.einsum("ij,ij->i", X[p.surf_point], pl[:, :3]) - pl[:, 3])
+                          / p.surf_sigma_m)
         out["gps"] = (C[p.gps_photo] - p.gps_xyz) / p.gps_sigma
         if self.gauge:
             dC = C - self.C0
@@ -219,7 +268,7 @@ class ResidualModel:
     def _block_rows(self) -> dict[str, slice]:
         sizes = {"tie": 2 * len(self.tie), "gcp_image": 2 * len(self.gcp),
                  "gcp": 3 * len(self.p.gcp_xyz), "line": len(self.line),
-                 "gps": 3 * len(self.p.gps_photo), "gauge": 7 if self.gauge else 0}
+                 "pano": 2 * len(self.pano), "surface": len(self.p.surf_point), "gps": 3 * len(self.p.gps_photo), "gauge": 7 if self.gauge else 0}
         rows, start = {}, 0
         for k, n in sizes.items():
             rows[k] = slice(start, start + n)
@@ -254,6 +303,9 @@ class ResidualModel:
                                        L.gcp_cols(p.gcp_index[g]), *intr(p.gcp_photo[g])])
         add(br["gcp"].start, 3, [L.gcp_cols(np.arange(len(p.gcp_xyz)))])
         add(br["line"].start, 1, [L.photo_cols(p.line_photo[q]), *intr(p.line_photo[q])])
+        v = self.pano
+        add(br["pano"].start, 2, [L.pano_cols(p.pano_index[v]), L.point_cols(p.pano_point[v])])
+        add(br["surface"].start, 1, [L.point_cols(p.surf_point)])
         add(br["gps"].start, 3, [L.photo_cols(p.gps_photo)[:, 3:]])
         if self.gauge:
             c = L.photo_cols(np.arange(p.n_photos))[:, 3:].ravel()
