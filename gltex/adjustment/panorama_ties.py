@@ -16,8 +16,11 @@ with each photo in the render's place:
    its inverted copy (a material whose contrast is inverted between RGB and the band
    matches through the copy), Lowe's ratio test both ways and mutual within
    4 x ``window_px`` (``match_guided``);
-3. RANSAC on the panoramic camera model (``gltex.registration.pose_fit.ransac_pose``)
-   over all photos' matches, each with its surface point at the warped keypoint.
+3. per photo, RANSAC on an affine map from warped to panorama keypoints (a photo's pose
+   error shifts and turns its whole warped image alike: its right matches agree while
+   the photo poses are still rough), then RANSAC on the panoramic camera model
+   (``gltex.registration.pose_fit.ransac_pose``, 4 x ``window_px``) over all photos'
+   matches, each with its surface point at the warped keypoint.
 
 A kept match is a new tie point observed in its photo at the pixel the warped keypoint
 came from (the warp's source map: the photo measurement of the feature) and in the
@@ -150,6 +153,24 @@ def _match(features, pano_kp, pano_desc, window, ratio):
     return tuple(np.concatenate(a) for a in (ph, pxy, wxy, qxy))
 
 
+def _consistent(photo, wxy, qxy, threshold_px) -> np.ndarray:
+    """(k,) bool: per photo, the matches whose panorama keypoint follows the warped
+    keypoint by the photo's common affine map (RANSAC, ``threshold_px``): a photo's
+    pose error shifts and turns its whole warped image, the same way over its matches,
+    so its right matches agree while the poses are still rough."""
+    keep = np.zeros(len(photo), bool)
+    for i in np.unique(photo):
+        sel = np.flatnonzero(photo == i)
+        if len(sel) < 6:
+            continue
+        _, ok = cv2.estimateAffine2D(wxy[sel].astype(np.float32), qxy[sel].astype(np.float32),
+                                     method=cv2.RANSAC, ransacReprojThreshold=threshold_px,
+                                     maxIters=2000, confidence=0.999)
+        if ok is not None:
+            keep[sel[ok.ravel() > 0]] = True
+    return keep
+
+
 def match_panorama(gl, mesh, photos: Sequence, load_photo: Callable[[int], np.ndarray],
                    panorama: PanoramicCamera, image01: np.ndarray, *, guide=None,
                    origin=None, options: ImageRegistrationOptions | None = None
@@ -160,8 +181,9 @@ def match_panorama(gl, mesh, photos: Sequence, load_photo: Callable[[int], np.nd
     (H, W, 3) uint8 RGB) on ``mesh``: see the module docstring. ``guide``: the pose the
     photos are warped from (a ``Pose`` or panoramic camera), e.g. the panorama's pose
     registered by ``gltex.register_image``; default the panorama's own. Matches are
-    kept within 4 x ``window_px``, then RANSAC on the panoramic model (threshold
-    ``ransac_px``; register-image's ``options``). InputError with fewer than 6."""
+    kept within 4 x ``window_px``, consistent with their photo's affine map within
+    ``ransac_px`` and with the panoramic model within 4 x ``window_px``
+    (register-image's ``options``). InputError with fewer than 6."""
     from gltex.zbuffer.panoramic import PanoramicLabelDepthRenderer
 
     opt = options or ImageRegistrationOptions()
@@ -188,7 +210,9 @@ def match_panorama(gl, mesh, photos: Sequence, load_photo: Callable[[int], np.nd
     ok = np.isfinite(z)
     photo, pxy, wxy, qxy, z = photo[ok], pxy[ok], wxy[ok], qxy[ok], z[ok]
     X = guide.unproject(wxy, z)
-    _, inl = ransac_pose(guide, X, qxy, threshold_px=opt.ransac_px)
+    inl = _consistent(photo, wxy, qxy, opt.ransac_px)
+    _, inl2 = ransac_pose(guide, X[inl], qxy[inl], threshold_px=4 * opt.window_px)
+    inl[np.flatnonzero(inl)[~inl2]] = False
     col = np.clip(np.rint(wxy[inl, 0]).astype(int), 0, W - 1)
     row = np.clip(np.rint(wxy[inl, 1]).astype(int), 0, H - 1)
     face = buf.labels[row, col].astype(np.int64) - 1
