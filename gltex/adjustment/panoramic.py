@@ -184,6 +184,9 @@ def adjust_panorama(camera: PanoramicCamera, points: np.ndarray, pixels: np.ndar
             if small:
                 converged = True
                 break
+        elif np.isfinite(cost_new) and cost_new - cost <= tol * max(cost, 1e-300):
+            converged = True  # at the minimum: the step changes the cost by rounding only
+            break
         else:
             lam *= 10
             if lam > 1e12:
