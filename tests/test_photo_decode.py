@@ -46,3 +46,15 @@ def test_grey_jpeg_goes_through_pil_and_is_copied_to_rgb(tmp_path):
     with Image.open(path) as im:
         grey = np.asarray(im)
     np.testing.assert_array_equal(got, np.repeat(grey[:, :, None], 3, axis=2))
+
+
+def test_a_truncated_jpeg_is_refused_with_its_name(tmp_path):
+    """A photo cut short (an interrupted copy): OpenCV would decode it with a grey tail;
+    load_photo refuses it, naming the file, as PIL does."""
+    from gltex.errors import InputError
+
+    path = tmp_path / "IMG_0005.jpg"
+    _photo().save(path, "JPEG", quality=90)
+    path.write_bytes(path.read_bytes()[: path.stat().st_size * 2 // 5])
+    with pytest.raises(InputError, match="IMG_0005.jpg"):
+        load_photo(path)

@@ -233,11 +233,17 @@ def _decoded_rgb_jpeg(path: Path, im: Image.Image) -> np.ndarray | None:
     """An RGB JPEG (the common photo) decoded by OpenCV: the same pixels as PIL's decoder
     (both libjpeg-turbo, default IDCT and upsampling; the module docstring's rule), in a
     third of the time, as PIL hands its pixels to numpy through a chunked copy (Sceaux's
-    2832 x 2128 photos: 0.31 s -> 0.13 s each under load). None when OpenCV cannot read
-    it (PIL then decodes it) or gives another size."""
+    2832 x 2128 photos: 0.31 s -> 0.13 s each under load). None when the file does not
+    end with the JPEG end-of-image marker (a truncated copy: OpenCV would decode it with
+    a grey tail and a warning, PIL refuses it), when OpenCV cannot read it or gives
+    another size: PIL then decodes it, or names what is wrong."""
     import cv2
 
-    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR | cv2.IMREAD_IGNORE_ORIENTATION)
+    data = path.read_bytes()
+    if not data.rstrip(b"\x00").endswith(b"\xff\xd9"):
+        return None
+    bgr = cv2.imdecode(np.frombuffer(data, np.uint8),
+                       cv2.IMREAD_COLOR | cv2.IMREAD_IGNORE_ORIENTATION)
     if bgr is None or bgr.shape[:2] != (im.height, im.width):
         return None
     return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
