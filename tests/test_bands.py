@@ -26,6 +26,7 @@ from gltex.export.gltf import unpack_glb
 from gltex.options import TextureOptions
 from gltex.sample import generate_sample
 from gltex.sample.panorama import BANDS
+from tests.band_metrics import band_psnr_after_gain
 
 # the sample's three SWIR-like bands and a fourth (two passes of three bands through the
 # shader): (name, centre wavelength nm, offset, weights on albedo R, G, B)
@@ -154,11 +155,8 @@ def test_band_texture_matches_ground_truth_bands(run):
             psnr[n].append((x, y))
     assert count > 100_000
     for n in NAMES:
-        x = np.concatenate([a for a, _ in psnr[n]])
-        y = np.concatenate([b for _, b in psnr[n]])
-        gain = (x @ y) / (x @ x)
-        value = 10 * np.log10(1.0 / np.mean((gain * x - y) ** 2))
-        print(f"{n}: gain {gain:.4f} PSNR {value:.2f} dB over {len(x)} texels")
+        gain, value, texels = band_psnr_after_gain(psnr[n])
+        print(f"{n}: gain {gain:.4f} PSNR {value:.2f} dB over {texels} texels")
         assert abs(gain - 1) < 0.02  # no exposure gains on the bands: none needed
         assert value >= MIN_PSNR[n], n
 

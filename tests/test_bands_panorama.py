@@ -26,6 +26,7 @@ from gltex.options import TextureOptions
 from gltex.panoramic import read_camera_json
 from gltex.sample import generate_sample
 from gltex.sample.panorama import BANDS, write_panorama
+from tests.band_metrics import band_psnr_after_gain
 from tests.test_bands import MAX_TEXELS, read_tiff, texel_points, write_tiff
 
 pytestmark = pytest.mark.skipif(importlib.util.find_spec("embreex") is None,
@@ -144,11 +145,8 @@ def test_panorama_bands_match_ground_truth_where_seen(run):
                              gt[fine, b].astype(np.float64)))
     assert count > 100_000
     for n in NAMES:
-        x = np.concatenate([a for a, _ in pairs[n]])
-        y = np.concatenate([b for _, b in pairs[n]])
-        gain = (x @ y) / (x @ x)
-        value = 10 * np.log10(1.0 / np.mean((gain * x - y) ** 2))
-        print(f"{n}: gain {gain:.4f} PSNR {value:.2f} dB over {len(x)} texels")
+        gain, value, texels = band_psnr_after_gain(pairs[n])
+        print(f"{n}: gain {gain:.4f} PSNR {value:.2f} dB over {texels} texels")
         assert abs(gain - 1) < 0.02
         assert value >= MIN_PSNR[n], n
     report = json.loads((root / "out" / "bands.json").read_text())
