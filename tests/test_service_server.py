@@ -292,11 +292,15 @@ def test_cancel_queued_and_finished_jobs(client, scene_id, textured):
     assert client.get(f"/jobs/{second['id']}/files").status_code == 409
 
 
-def _wait_running(client, job_id, timeout_s=120):
+def _wait_running(client, job_id, timeout_s=120, *, finished_ok=False):
+    """The job once it runs a stage; with ``finished_ok``, or once it completed (a short
+    job can finish between two polls)."""
     deadline = time.monotonic() + timeout_s
     while True:
         job = client.get(f"/jobs/{job_id}").json()
         if job["state"] == "running" and job["stage"] not in (None, "starting"):
+            return job
+        if finished_ok and job["state"] == "completed":
             return job
         assert time.monotonic() < deadline and job["state"] in ("queued", "running"), job
         time.sleep(0.05)
@@ -366,11 +370,15 @@ def test_worker_killed_mid_job_is_retried(service, client, scene_id):
     # kill_worker says which job the dead worker still held. A job that finished before
     # the kill landed (the worker died idle) is no test of the retry: take another one.
     for attempt in range(3):
-        options = {**FAST, "colour_adjust": False,  # new options: a full texture run
-                   "max_texels": FAST["max_texels"] + attempt}
+        # new options: a full texture run, with 4x FAST's texels so that it runs long
+        # enough for the kill to land
+        options = {**FAST, "colour_adjust": False,
+                   "max_texels": 4 * FAST["max_texels"] + attempt}
         job = client.post("/jobs", json={"kind": "texture", "scene_id": scene_id,
                                          "options": options}).json()
-        running = _wait_running(client, job["id"])
+        running = _wait_running(client, job["id"], finished_ok=True)
+        if running["state"] == "completed":  # finished between two polls: take another
+            continue
         (worker,) = [w for w in client.get("/workers").json() if w["id"] == running["worker"]]
         hit = kill_worker(store, worker)
         if hit is not None:
