@@ -10,9 +10,13 @@ from __future__ import annotations
 import os
 import re
 import threading
+from typing import TYPE_CHECKING
 
 from gltex.errors import GLError, ShaderError
 from gltex.gl.shaders import read_shader, shader_path
+
+if TYPE_CHECKING:  # numpy is imported where arrays are made: `gltex --help` stays light
+    import numpy as np
 
 ENV_DEVICE = "GLTEX_EGL_DEVICE"
 _STAGES = {".vert": "vertex_shader", ".frag": "fragment_shader", ".geom": "geometry_shader"}
@@ -52,7 +56,7 @@ class GLContext:
         self._programs: dict[tuple, object] = {}
         self._compute: dict[str, object] = {}
         self._default_fbo = None  # framebuffer 0, bound before releasing a bound one
-        self._flush = None  # (program, vao, framebuffer, renderbuffer) of drop_released
+        self._flush = None  # (vertex array, framebuffer, renderbuffer) of drop_released
 
     @property
     def renderer(self) -> str:
@@ -153,7 +157,7 @@ class GLContext:
 
 
 def read_attachment(fbo, attachment: int, shape: tuple[int, ...], dtype,
-                    viewport: tuple[int, int, int, int] | None = None) -> "np.ndarray":
+                    viewport: tuple[int, int, int, int] | None = None) -> np.ndarray:
     """A framebuffer attachment read straight into a new writable array of ``shape``
     ((h, w) or (h, w, components)) and ``dtype`` (uint8, uint32 or float32; row 0 = the
     framebuffer's row 0), for ``viewport`` (x, y, w, h; default the whole attachment):

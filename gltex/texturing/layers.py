@@ -69,7 +69,7 @@ class PhotoLayers:
             if p in self._layer_of:
                 self._layer_of.move_to_end(p)
         missing = [p for p in photos if p not in self._layer_of]
-        free = sorted(set(range(self.capacity)) - set(self._layer_of.values()))
+        free = self._free_layers()
         for p in missing:
             if free:
                 layer = free.pop(0)
@@ -89,7 +89,7 @@ class PhotoLayers:
         photo = int(photo)
         layer = self._layer_of.get(photo)
         if layer is None:
-            free = sorted(set(range(self.capacity)) - set(self._layer_of.values()))
+            free = self._free_layers()
             if not free:
                 return False
             layer = free[0]
@@ -97,6 +97,10 @@ class PhotoLayers:
         self._layer_of[photo] = layer
         self._layer_of.move_to_end(photo)
         return True
+
+    def _free_layers(self) -> list[int]:
+        """The layers no photo holds, ascending."""
+        return sorted(set(range(self.capacity)) - set(self._layer_of.values()))
 
     def _upload(self, photo: int, layer: int) -> None:
         self._write(photo, layer, self._load_photo(photo), self._load_depth(photo))

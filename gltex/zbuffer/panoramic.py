@@ -31,7 +31,7 @@ import moderngl
 import numpy as np
 
 from gltex.errors import InputError
-from gltex.gl.context import GLContext
+from gltex.gl.context import GLContext, read_attachment
 from gltex.panoramic import PanoramicCamera
 from gltex.zbuffer.buffers import CameraBuffers, label_depth_target, release_target
 
@@ -281,10 +281,8 @@ class PanoramicLabelDepthRenderer:
             ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
             self._set_uniforms(camera, far)
             vao.render(moderngl.TRIANGLES)
-            out_labels = np.frombuffer(fbo.read(attachment=0, components=1, dtype="u4"),
-                                       np.uint32).reshape(H, W).copy()
-            out_depth = np.frombuffer(fbo.read(attachment=1, components=1, dtype="f4"),
-                                      np.float32).reshape(H, W).copy()
+            out_labels = read_attachment(fbo, 0, (H, W), np.uint32)
+            out_depth = read_attachment(fbo, 1, (H, W), np.float32)
         finally:
             vao.release()
             vbo.release()
