@@ -27,13 +27,13 @@ observations of one point. The solve runs BLAS on one thread (see
 
 from __future__ import annotations
 
-from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Callable, Iterator
+from typing import Callable
 
 import numpy as np
 import scipy.linalg
-from threadpoolctl import threadpool_limits
+
+from gltex.blas import single_threaded_blas
 
 _MIN_LM_DIAGONAL = 1e-6
 _MAX_LM_DIAGONAL = 1e32
@@ -84,17 +84,6 @@ class SchurLMResult:
 
 # evaluate(cameras, points, jacobian) -> r (k, 2)  or  (r, Jc (k, 2, dc), Jp (k, 2, 3))
 Evaluate = Callable[[np.ndarray, np.ndarray, bool], object]
-
-
-@contextmanager
-def single_threaded_blas() -> Iterator[None]:
-    """Run the block with the loaded BLAS libraries (numpy's and scipy's) on one thread.
-
-    The solver issues thousands of small BLAS calls; the BLAS worker threads cost more
-    than they save there, and on a busy 2-core machine they make it several times slower.
-    """
-    with threadpool_limits(limits=1, user_api="blas"):
-        yield
 
 
 class _Structure:

@@ -46,6 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from gltex.blas import single_threaded_blas
 from gltex.camera import Camera, Pose
 from gltex.errors import InputError
 from gltex.gl.context import GLContext, get_context
@@ -130,12 +131,13 @@ class ResidentScene:
             self._index.setdefault(cam.name, []).append(i)
         mesh = scene.mesh
         self._vertices, self._faces = mesh.vertices, mesh.faces
-        t0 = time.perf_counter()
-        self._seg = segment_scene(scene, options)
-        self._init_timings = {"facades_s": time.perf_counter() - t0}  # for the first run
-        self._facade_of_face = facade_index_of_faces(self._seg).astype(np.int32)
-        self._face_areas = face_geometry(self._vertices, self._faces)[2]
-        obs, cobs = colour_observers(self._vertices, self._faces, options)
+        with single_threaded_blas():
+            t0 = time.perf_counter()
+            self._seg = segment_scene(scene, options)
+            self._init_timings = {"facades_s": time.perf_counter() - t0}  # for the first run
+            self._facade_of_face = facade_index_of_faces(self._seg).astype(np.int32)
+            self._face_areas = face_geometry(self._vertices, self._faces)[2]
+            obs, cobs = colour_observers(self._vertices, self._faces, options)
         self._obs_points = (obs.points, obs.point_face)
         self._cobs_points = (cobs.points, cobs.point_face)
         self._capacity = layer_capacity(self._cameras, options)
@@ -205,7 +207,8 @@ class ResidentScene:
     def texture(self, progress: ProgressFn = silent) -> TextureResult:
         """Full run: every rectangle resampled; the model equals ``texture_scene``'s.
         Cameras whose label buffers are already held are not rendered again."""
-        return self._run(progress, full=True)
+        with single_threaded_blas():
+            return self._run(progress, full=True)
 
     def retexture(self, progress: ProgressFn = silent, *,
                   rebalance: bool = False) -> TextureResult:
@@ -217,7 +220,8 @@ class ResidentScene:
         changes. ``rebalance``: re-solve every photo's gain from all observations, as a full
         run does (the result then equals ``texture()`` with the same poses, up to the gain
         tolerance)."""
-        return self._run(progress, full=self._plan is None, rebalance=rebalance)
+        with single_threaded_blas():
+            return self._run(progress, full=self._plan is None, rebalance=rebalance)
 
     @property
     def plan(self) -> LayoutPlan | None:
