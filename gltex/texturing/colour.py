@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import cv2
 import numpy as np
 
 from gltex.camera import Camera
@@ -49,9 +50,11 @@ class ColourObservations:
     point: list[np.ndarray] = field(default_factory=list)
     rgb: list[np.ndarray] = field(default_factory=list)
 
-    def add(self, photo_index: int, camera: Camera, labels: np.ndarray, image: np.ndarray
-            ) -> None:
-        """Record the sample points that ``labels`` shows unoccluded in this photo."""
+    def add(self, photo_index: int, camera: Camera, labels: np.ndarray, image: np.ndarray,
+            sums: np.ndarray | None = None) -> None:
+        """Record the sample points that ``labels`` shows unoccluded in this photo.
+        ``sums``: ``window_sums(image)`` when the caller already has it (one box filter
+        serves every set of points observed in the photo)."""
         if len(self.points) == 0:
             return
         ix, iy, ok = camera.pixel_indices(self.points, labels.shape, border=1)
@@ -59,13 +62,20 @@ class ColourObservations:
         idx = idx[labels[iy[idx], ix[idx]] == self.point_face[idx] + 1]
         if idx.size == 0:
             return
-        acc = np.zeros((idx.size, 3))
-        for dy in (-1, 0, 1):
-            for dx in (-1, 0, 1):
-                acc += image[iy[idx] + dy, ix[idx] + dx].astype(np.float64)
+        if sums is None:
+            sums = window_sums(image)
         self.photo.append(np.full(idx.size, photo_index, np.int64))
         self.point.append(idx)
-        self.rgb.append(acc / 9.0)
+        self.rgb.append(sums[iy[idx], ix[idx]] / 9.0)
+
+
+def window_sums(image: np.ndarray) -> np.ndarray:
+    """(h, w, 3) uint16: the sum of each pixel's 3 x 3 window of an (h, w, 3) uint8 photo
+    (exact; the one-pixel border, which observations skip, replicates the edge). One box
+    filter over a 6 MP photo costs about as much as gathering the nine window pixels of
+    20k points one offset at a time."""
+    return cv2.boxFilter(image, cv2.CV_16U, (3, 3), normalize=False,
+                         borderType=cv2.BORDER_REPLICATE)
 
 
 def _stable_order(keys: np.ndarray, n: int) -> np.ndarray:

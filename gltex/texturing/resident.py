@@ -54,7 +54,7 @@ from gltex.io.masks import observation_labels, resampling_depth
 from gltex.io.photos import PhotoCache
 from gltex.progress import ProgressFn, silent
 from gltex.scene import Scene
-from gltex.texturing.colour import ColourObservations, solve_gains
+from gltex.texturing.colour import ColourObservations, solve_gains, window_sums
 from gltex.texturing.layers import PhotoLayers
 from gltex.texturing.pipeline import (
     LayoutPlan, TextureOptions, TextureResult, _report, build_model, check_visibility,
@@ -425,9 +425,11 @@ class ResidentScene:
             keep = held.pop(j, None)
             # labels are 0 where masked; the observations' 3x3 windows need one more pixel
             labels = observation_labels(buf.labels, keep)
+            sums = window_sums(rgb)
             if opts.colour_adjust:
-                obs.add(i, cam, labels, rgb)
-            cobs.add(i, cam, labels, rgb)
+                obs.add(i, cam, labels, rgb, sums)
+            cobs.add(i, cam, labels, rgb, sums)
+            del sums
             chunks[i] = ((tuple(obs.photo), tuple(obs.point), tuple(obs.rgb)),
                          (tuple(cobs.photo), tuple(cobs.point), tuple(cobs.rgb)))
             # the depth is already 0 where masked: resampling_depth grows that by a pixel,
