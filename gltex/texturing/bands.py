@@ -24,7 +24,7 @@ Differences from the RGB pass, on purpose:
   the bands of the same photo: its hard cut through the depth buffers, its soft weight
   (``ResidentScene.occlusion``, ``OcclusionMask.alpha``) as the layer's alpha.
 
-Holes: the same small-hole inpainting as the RGB pages (``fill_placed``: Telea on the
+Holes: the same small-hole inpainting as the RGB pages (``fill_pages``: Telea on the
 8-bit codes, per pass); larger holes stay unseen: NaN in the float pages. ``seen`` tells
 the texels some photo saw (before filling).
 
@@ -51,7 +51,7 @@ from gltex.texturing.model import TexturedModel
 from gltex.texturing.pipeline import (
     LayoutPlan,
     TextureResult,
-    fill_placed,
+    fill_pages,
     layer_capacity,
     reference_resolution,
 )
@@ -272,8 +272,8 @@ def _resample_passes(gl, scene: Scene, plan: LayoutPlan, layout, cameras: list, 
         for pg, res in enumerate(out):
             if k == 0:
                 seen[pg] = res.color[..., 3] == 255
-        for p in plan.placed:
-            fill_placed(out[p.page].color, out[p.page].info, p, options)
+        fill_pages([res.color for res in out], [res.info for res in out], plan.placed,
+                   options)
         for pg, res in enumerate(out):
             c = len(which)
             codes[pg][..., which] = res.color[..., :c]

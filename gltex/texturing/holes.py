@@ -397,3 +397,132 @@ def fill_rect_mapped(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
     out[fill | (kind == BAND)] |= ALPHA_MASK
     out[kind == LARGE] = rgb32(unseen_rgb)  # alpha 0
     return FillStats(hm.n_inside, hm.n_seen, int(hm.small_idx.size), int(hm.large_idx.size)), hm
+
+
+# --- a whole page at once ------------------------------------------------------------
+
+_PAGE_THREAD_TEXELS = 65536  # rectangles from this size search nearest colours on the pool
+_INPAINT_MARGIN = 2 * (2 * INPAINT_RADIUS + 1)  # texels around the holes an inpainting
+# crop keeps (rect_update's cluster crops keep as much)
+
+
+def _rect_sums(integral: np.ndarray, x0, y0, x1, y1) -> np.ndarray:
+    """Sums over the boxes [y0, y1) x [x0, x1) (arrays) of cv2.integral's table."""
+    return (integral[y1, x1] - integral[y0, x1] - integral[y1, x0]
+            + integral[y0, x0]).astype(np.int64)
+
+
+def _nearest_into(color32, seen, not_seen, sl) -> None:
+    """Every texel of the rectangle ``sl`` (slices) of the page ``color32`` (H, W) uint32
+    takes the whole texel of its nearest seen texel of the same rectangle
+    (``nearest_sources``' search: cv2's 3x3 L2 chamfer labels; seen texels keep their
+    own). The rectangle has a seen and an unseen texel."""
+    sources = color32[sl][seen[sl]]           # row-major: the label numbering
+    _, lab = cv2.distanceTransformWithLabels(not_seen[sl], cv2.DIST_L2, 3,
+                                             labelType=cv2.DIST_LABEL_PIXEL)
+    np.take(np.concatenate((sources[:1], sources)), lab, out=color32[sl], mode="clip")
+
+
+def _small_holes(inside: np.ndarray, seen: np.ndarray, n_holes: int, max_hole: int):
+    """(small, large) bool masks of one rectangle's holes (8-connected unseen regions
+    inside the triangles), small: at most ``max_hole`` texels; all small without
+    labelling when the holes together are."""
+    holes = inside & ~seen
+    if n_holes <= max_hole:
+        return holes, None
+    n, lab, st, _ = cv2.connectedComponentsWithStats(holes.view(np.uint8), 8)
+    small = np.zeros(n, bool)
+    small[1:] = st[1:, cv2.CC_STAT_AREA] <= max_hole
+    fill = small[lab] & holes
+    return fill, holes & ~fill
+
+
+def _inpaint_tight(filled: np.ndarray, fill: np.ndarray, reach: int) -> None:
+    """cv2.inpaint (Telea, ``INPAINT_RADIUS``) of the RGB of the ``fill`` texels of
+    ``filled`` (h, w, 4) in place, run on the box of the ``fill`` texels grown by
+    ``reach`` texels: what inpainting the whole array gives (Telea reads only texels
+    within its radius of the holes and their gradients)."""
+    ys, xs = np.nonzero(fill)
+    h, w = fill.shape
+    y0, y1 = max(0, int(ys.min()) - reach), min(h, int(ys.max()) + 1 + reach)
+    x0, x1 = max(0, int(xs.min()) - reach), min(w, int(xs.max()) + 1 + reach)
+    crop = filled[y0:y1, x0:x1]
+    m = fill[y0:y1, x0:x1]
+    rgb = cv2.inpaint(np.ascontiguousarray(crop[..., :3]), m.view(np.uint8),
+                      INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    crop[m, :3] = rgb[m]
+
+
+def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
+              unseen_rgb: tuple[int, int, int] = (255, 0, 255), pad: int = 2
+              ) -> list[FillStats]:
+    """``fill_rect`` of every rectangle of one page in place, the same texels, with the
+    per-texel work done once over the page and only the searches per rectangle.
+
+    color (H, W, 4) uint8 RGBA page (C-contiguous), info (H, W, 4) its resampling info;
+    rects (n, 4) int (x, y, width, height) disjoint rectangles of the page, no texel
+    inside a triangle within ``pad`` texels of its rectangle's border (the layouts leave
+    that padding), so the padding band and the holes of a rectangle do not reach
+    another: they are classified over the page; the nearest seen texel is searched per
+    rectangle (a distance transform each, the large ones on the thread pool). max_holes:
+    one ``max_hole_texels`` for all or one per rectangle. Texels outside every rectangle
+    are left as they are. A page breaking the padding rule is filled rectangle by
+    rectangle (``fill_rect``). Returns the rectangles' FillStats in order."""
+    rects = np.asarray(rects, np.int64).reshape(-1, 4)
+    max_holes = np.broadcast_to(np.asarray(max_holes, np.int64), (len(rects),))
+    x0, y0 = rects[:, 0], rects[:, 1]
+    x1, y1 = x0 + rects[:, 2], y0 + rects[:, 3]
+    inside = info[..., 2] > 127
+    ins_sum = cv2.integral(inside.view(np.uint8), sdepth=cv2.CV_32S)
+    n_inside = _rect_sums(ins_sum, x0, y0, x1, y1)
+    inner = _rect_sums(ins_sum, np.minimum(x0 + pad, x1), np.minimum(y0 + pad, y1),
+                       np.maximum(x1 - pad, x0), np.maximum(y1 - pad, y0))
+    if np.any(inner != n_inside):  # triangles in the padding: rectangle by rectangle
+        return [fill_rect(color[b:b + h, a:a + w], info[b:b + h, a:a + w], int(m),
+                          unseen_rgb, pad) for (a, b, w, h), m in zip(rects, max_holes)]
+    alpha = color[..., 3]
+    seen = inside & (alpha > 0)
+    n_seen = _rect_sums(cv2.integral(seen.view(np.uint8), sdepth=cv2.CV_32S),
+                        x0, y0, x1, y1)
+    not_seen = (~seen).view(np.uint8)
+    # the alpha: as it was, opaque in the padding band and the small holes (below)
+    inside8 = inside.view(np.uint8)
+    band = cv2.subtract(cv2.dilate(inside8, np.ones((3, 3), np.uint8), iterations=pad),
+                        inside8)
+    final_alpha = cv2.bitwise_or(np.ascontiguousarray(alpha), np.negative(band))  # 1 -> 255
+    color32 = texels32(color)
+    slices = [(slice(b, d), slice(a, c)) for a, b, c, d in zip(
+        x0.tolist(), y0.tolist(), x1.tolist(), y1.tolist())]
+    size = rects[:, 2] * rects[:, 3]
+    n_filled = np.zeros(len(rects), np.int64)
+    unseen32 = rgb32(unseen_rgb)
+
+    def fill(ks) -> None:
+        """Nearest colours, then small holes inpainted and large ones marked, in the
+        rectangles ``ks`` (their texels only)."""
+        for k in ks:
+            sl = slices[k]
+            _nearest_into(color32, seen, not_seen, sl)
+            if n_inside[k] == n_seen[k]:
+                continue
+            fill, large = _small_holes(inside[sl], seen[sl], int(n_inside[k] - n_seen[k]),
+                                       int(max_holes[k]))
+            if fill.any():
+                _inpaint_tight(color[sl], fill, _INPAINT_MARGIN)
+                final_alpha[sl][fill] = 255
+                n_filled[k] = int(np.count_nonzero(fill))
+            if large is not None:
+                color32[sl][large] = unseen32  # alpha 0
+
+    # two halves by texels (a share for the holes' work), side by side
+    work = np.flatnonzero((n_seen > 0) & (n_seen < size))
+    cost = np.cumsum(size[work] + 64 * (n_inside[work] - n_seen[work]) + 2048)
+    half = int(np.searchsorted(cost, cost[-1] / 2)) if len(work) else 0
+    future = thread_pool().submit(fill, work[:half])
+    fill(work[half:])
+    future.result()
+    alpha[...] = final_alpha  # the same outside the rectangles
+    for k in np.flatnonzero(n_seen == 0):  # nothing seen: the whole rectangle marked
+        color32[slices[k]] = unseen32
+    return [FillStats(int(i), int(s), int(f), int(i - s - f) if s else int(i))
+            for i, s, f in zip(n_inside, n_seen, n_filled)]

@@ -21,7 +21,7 @@ from gltex.progress import ProgressFn, silent
 from gltex.scene import Scene
 from gltex.texturing.colour import ColourObservations, sample_surface_points, solve_gains
 from gltex.texturing.facade_layout import PAD, layout_facades
-from gltex.texturing.holes import fill_rect
+from gltex.texturing.holes import fill_page, fill_rect
 from gltex.texturing.layers import layers_for_budget
 from gltex.texturing.model import TexturedModel
 from gltex.texturing.resample import ResampleOptions
@@ -183,6 +183,26 @@ def fill_placed(color: np.ndarray, info: np.ndarray, p, options: TextureOptions)
     inner = (p.width - 2 * PAD) * (p.height - 2 * PAD)
     max_hole = options.max_hole_texels or max(64, int(0.005 * inner))
     return fill_rect(color[sl], info[sl], max_hole, options.unseen_rgb, pad=PAD)
+
+
+def fill_pages(colors: list, infos: list, placed: list, options: TextureOptions) -> list:
+    """``fill_placed`` of every placed rectangle, page by page (``fill_page``: the same
+    texels); ``colors`` / ``infos`` the pages' arrays, filled in place. Returns the
+    FillStats in the order of ``placed``."""
+    stats = [None] * len(placed)
+    for page, (color, info) in enumerate(zip(colors, infos)):
+        ks = [k for k, p in enumerate(placed) if p.page == page]
+        if not ks:
+            continue
+        rects = np.array([(placed[k].x, placed[k].y, placed[k].width, placed[k].height)
+                          for k in ks], np.int64).reshape(-1, 4)
+        inner = (rects[:, 2] - 2 * PAD) * (rects[:, 3] - 2 * PAD)
+        max_hole = (np.full(len(ks), options.max_hole_texels) if options.max_hole_texels
+                    else np.maximum(64, (0.005 * inner).astype(np.int64)))
+        for k, s in zip(ks, fill_page(color, info, rects, max_hole, options.unseen_rgb,
+                                      pad=PAD)):
+            stats[k] = s
+    return stats
 
 
 def build_model(scene: Scene, seg: FacadeSegmentation, plan: LayoutPlan,

@@ -58,7 +58,7 @@ from gltex.texturing.colour import ColourObservations, solve_gains, window_sums
 from gltex.texturing.layers import PhotoLayers
 from gltex.texturing.pipeline import (
     LayoutPlan, TextureOptions, TextureResult, _report, build_model, check_visibility,
-    colour_observers, facade_index_of_faces, fill_placed, finish_report, layer_capacity,
+    colour_observers, facade_index_of_faces, fill_pages, finish_report, layer_capacity,
     plan_layout, reference_resolution, scene_gains, segment_scene)
 from gltex.texturing.facade_layout import PAD
 from gltex.texturing.rect_update import (Decision, RectState, composite, decide, dirty_windows,
@@ -601,8 +601,8 @@ class ResidentScene:
             self._release_layers()
         timings["resample_s"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        rect_stats = [fill_placed(pages[p.page].color, pages[p.page].info, p, options)
-                      for p in plan.placed]
+        rect_stats = fill_pages([pg.color for pg in pages], [pg.info for pg in pages],
+                                plan.placed, options)
         timings["holes_s"] = time.perf_counter() - t0
         model = build_model(self._scene, self._seg, plan, [pg.color for pg in pages], options)
         report = _report(self._scene, self._seg, plan.placed, rect_stats, gains, options,

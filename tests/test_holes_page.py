@@ -1,0 +1,96 @@
+"""Filling a whole page at once (holes.fill_page) gives the texels and counts of filling
+its rectangles one by one (holes.fill_rect, the per-rectangle reference whose nearest
+colours are cv2's distance-transform labels and whose small holes are cv2's Telea
+inpainting), and the page's texels outside every rectangle are left alone."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gltex.texturing.holes import fill_page, fill_rect
+
+PAD = 2
+
+
+def _page(rng, h=420, w=640, *, in_padding=False, binary_alpha=True):
+    """A page of disjoint rectangles in shelves (touching side by side and row on row,
+    some gaps), each with triangles (an ellipse, or the whole inner area) at least PAD
+    texels from its border, unseen specks, discs and sometimes a large unseen area;
+    some rectangles see nothing, some everything inside. Returns color, info, rects."""
+    color = rng.integers(0, 256, (h, w, 4), dtype=np.uint8)  # stale texels everywhere
+    info = np.zeros((h, w, 4), np.uint8)
+    info[..., :2] = rng.integers(0, 256, (h, w, 2))
+    rects = []
+    y = 0
+    while y < h - 8:
+        rh = int(rng.integers(6, 90))
+        x = int(rng.integers(0, 3))
+        while x < w - 6:
+            rw = int(min(rng.integers(6, 160), w - x))
+            if y + rh <= h:
+                rects.append((x, y, rw, rh))
+            x += rw + int(rng.integers(0, 2) * rng.integers(0, 4))
+        y += rh + int(rng.integers(0, 2))
+    for x, y, rw, rh in rects:
+        yy, xx = np.mgrid[0:rh, 0:rw]
+        inside = np.zeros((rh, rw), bool)
+        inside[PAD:rh - PAD, PAD:rw - PAD] = True
+        if rng.random() < 0.6:  # not the whole rectangle: outside the triangles
+            cy, cx = (rh - 1) / 2, (rw - 1) / 2
+            inside &= ((yy - cy) / max(cy - 1, 1)) ** 2 + ((xx - cx) / max(cx - 1, 1)) ** 2 < 1
+        u = rng.random()
+        if u < 0.08:
+            seen = np.zeros_like(inside)
+        elif u < 0.16:
+            seen = inside.copy()
+        else:
+            seen = inside & (rng.random((rh, rw)) > rng.uniform(0.0, 0.15))
+            for _ in range(int(rng.integers(0, 5))):
+                cy, cx, r = rng.integers(0, rh), rng.integers(0, rw), rng.integers(1, 12)
+                seen &= (yy - cy) ** 2 + (xx - cx) ** 2 > r * r
+            if rng.random() < 0.2:
+                seen[: rh // 2] = False
+        sl = np.s_[y:y + rh, x:x + rw]
+        info[sl][..., 2] = np.where(inside, rng.integers(128, 256, (rh, rw)),
+                                    rng.integers(0, 128, (rh, rw)))
+        a = (np.full((rh, rw), 255) if binary_alpha
+             else rng.integers(1, 256, (rh, rw)))
+        color[sl][..., 3] = np.where(seen, a, 0)
+    if in_padding:  # a triangle texel on a rectangle's border: breaks the padding rule
+        x, y, rw, rh = rects[len(rects) // 2]
+        info[y, x + rw // 2, 2] = 255
+        color[y, x + rw // 2, 3] = 255
+    return color, info, np.array(rects, np.int64)
+
+
+def _reference(color, info, rects, max_holes, unseen):
+    out = color.copy()
+    stats = [fill_rect(out[y:y + rh, x:x + rw], info[y:y + rh, x:x + rw], int(m), unseen,
+                       pad=PAD) for (x, y, rw, rh), m in zip(rects, max_holes)]
+    return out, stats
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_page_fill_equals_filling_each_rectangle(seed):
+    rng = np.random.default_rng(seed)
+    color, info, rects = _page(rng, binary_alpha=seed % 2 == 0)
+    max_holes = rng.choice([4, 30, 200, 5000], len(rects))
+    unseen = (255, 0, 255)
+    expected, exp_stats = _reference(color, info, rects, max_holes, unseen)
+    got = color.copy()
+    stats = fill_page(got, info, rects, max_holes, unseen, pad=PAD)
+    np.testing.assert_array_equal(got, expected)  # outside the rectangles too
+    assert stats == exp_stats
+    # the page exercised every case: small and large holes, nothing and all seen
+    assert sum(s.filled for s in stats) > 0 and sum(s.unseen for s in stats) > 0
+    assert any(s.seen == 0 for s in stats) and any(s.seen == s.inside > 0 for s in stats)
+
+
+def test_page_fill_with_triangles_in_the_padding_fills_rectangle_by_rectangle():
+    rng = np.random.default_rng(7)
+    color, info, rects = _page(rng, in_padding=True)
+    expected, exp_stats = _reference(color, info, rects, [50] * len(rects), (0, 255, 0))
+    got = color.copy()
+    assert fill_page(got, info, rects, 50, (0, 255, 0), pad=PAD) == exp_stats
+    np.testing.assert_array_equal(got, expected)
