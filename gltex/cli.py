@@ -321,11 +321,13 @@ def main(argv: list[str] | None = None) -> int:
         from gltex.gl.context import ENV_DEVICE
 
         os.environ[ENV_DEVICE] = str(args.egl_device)
+    from gltex.blas import single_threaded_blas
     from gltex.memory import return_freed_memory
 
     return_freed_memory()  # this process's stages free photo-sized buffers: give them back
     try:
-        return args.run(args)
+        with single_threaded_blas():  # its products are tall and thin (gltex.blas)
+            return args.run(args)
     except InputError as err:
         print(f"gltex {args.command}: error: {err}", file=sys.stderr)
         return EXIT_INPUT

@@ -101,10 +101,16 @@ def split_corners(vertex_ids: np.ndarray, uvs: np.ndarray | None) -> tuple[np.nd
     """
     vid = vertex_ids.reshape(-1)
     if uvs is None:
-        key = vid[:, None].astype(np.float64)
+        key = vid.astype(np.int64)
     else:
-        key = np.column_stack([vid.astype(np.float64), uvs.reshape(-1, 2)])
-    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+        # one 24-byte key per corner (vertex id, u, v as float64; -0.0 made +0.0 so that
+        # equal values have equal bytes): a 1-D unique, 3x faster than unique(axis=0)
+        cols = np.empty((vid.size, 3), np.float64)
+        cols[:, 0] = vid
+        cols[:, 1:] = uvs.reshape(-1, 2)
+        cols[:, 1:] += 0.0
+        key = cols.view(np.dtype((np.void, 24))).ravel()
+    _, first, inverse = np.unique(key, return_index=True, return_inverse=True)
     order = np.argsort(first, kind="stable")
     rank = np.empty_like(order)
     rank[order] = np.arange(order.size)

@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 from typing import Sequence
 
+from gltex.blas import single_threaded_blas
 from gltex.export import EXPORTERS, export_model, write_sidecar
 from gltex.export.atomic import shared_png_encoding
 from gltex.progress import ProgressFn, silent
@@ -33,16 +34,17 @@ def write_outputs(result: TextureResult, out_dir: str | Path, formats: Sequence[
     formats = list(dict.fromkeys(["glb", *[f.lower() for f in formats]]))
     t0 = time.perf_counter()
     paths: dict[str, Path] = {}
-    with shared_png_encoding():
+    with single_threaded_blas(), shared_png_encoding():
         for i, fmt in enumerate(formats):
             paths.update(export_model(result.model, out_dir, [fmt], basename=basename))
             progress("export", i + 1, len(formats) + 1)
     if thumbnail_size:
         from gltex.thumbnail import write_thumbnail
 
-        paths["thumbnail"] = write_thumbnail(
-            paths["glb"], out_dir / f"{basename}_thumbnail.png", size=thumbnail_size, up=up,
-            device_index=getattr(gl, "device_index", None))
+        with single_threaded_blas():
+            paths["thumbnail"] = write_thumbnail(
+                paths["glb"], out_dir / f"{basename}_thumbnail.png", size=thumbnail_size,
+                up=up, device_index=getattr(gl, "device_index", None))
     progress("export", len(formats) + 1, len(formats) + 1)
     report = dict(result.report)
     report.setdefault("timings_s", {})["export_s"] = round(time.perf_counter() - t0, 3)
