@@ -25,7 +25,7 @@ def test_window_means_match_a_per_point_loop():
     cam, pts, face, image, labels = _scene()
     obs = ColourObservations(pts, face)
     obs.add(0, cam, labels, image)
-    with_sums = ColourObservations(pts, face)
+    with_sums = ColourObservations(pts, face)  # the box-filter path of large observers
     with_sums.add(0, cam, labels, image, window_sums(image))
 
     px, z = cam.project(pts)

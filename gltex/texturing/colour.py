@@ -53,8 +53,9 @@ class ColourObservations:
     def add(self, photo_index: int, camera: Camera, labels: np.ndarray, image: np.ndarray,
             sums: np.ndarray | None = None) -> None:
         """Record the sample points that ``labels`` shows unoccluded in this photo.
-        ``sums``: ``window_sums(image)`` when the caller already has it (one box filter
-        serves every set of points observed in the photo)."""
+        ``sums``: ``window_sums(image)`` when the caller has it (worth it when the photo's
+        observers hold more than ``WINDOW_SUMS_MIN_POINTS`` points together: one box
+        filter then serves them all); without it the nine window pixels are gathered."""
         if len(self.points) == 0:
             return
         ix, iy, ok = camera.pixel_indices(self.points, labels.shape, border=1)
@@ -62,11 +63,21 @@ class ColourObservations:
         idx = idx[labels[iy[idx], ix[idx]] == self.point_face[idx] + 1]
         if idx.size == 0:
             return
+        r, c = iy[idx], ix[idx]
         if sums is None:
-            sums = window_sums(image)
+            acc = np.zeros((idx.size, 3), np.uint16)
+            for dy in (-1, 0, 1):
+                for dx in (-1, 0, 1):
+                    acc += image[r + dy, c + dx]
+        else:
+            acc = sums[r, c]
         self.photo.append(np.full(idx.size, photo_index, np.int64))
         self.point.append(idx)
-        self.rgb.append(sums[iy[idx], ix[idx]] / 9.0)
+        self.rgb.append(acc / 9.0)
+
+
+# observer points (all observers of a photo together) above which ``window_sums`` pays
+WINDOW_SUMS_MIN_POINTS = 60_000
 
 
 def window_sums(image: np.ndarray) -> np.ndarray:
