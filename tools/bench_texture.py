@@ -9,6 +9,7 @@ one photo ("occluder") and in none ("rest"). On the real Sceaux photos
 compare a render with the held-out photo inside the mesh's silhouette.
 
     python tools/bench_texture.py [--sample DIR] [--small] [--occluders hard] [--sceaux]
+                                  [--modes facade,atlas] [--oracle-masks]
                                   [--holdout 3,7]
 """
 
@@ -49,7 +50,75 @@ MODES = {
 SCEAUX = REPO.parent / "shared" / "real" / "sceaux"
 
 
-def bench_sample(root: Path, small: bool, occluders: str = "default") -> None:
+def write_oracle_masks(smp, train, folder: Path, grow: int = 1) -> Path:
+    """The ground-truth occluder masks of every training photo as user masks in COLMAP's
+    convention (``gltex.io.masks``: ``NAME.png``, 0 = ignore): 0 where the render with
+    the occluders shows the tree or the car (``training_visibility``'s ``tree``, the
+    truth tests/test_occluders.py scores detection against), grown by ``grow`` pixels
+    (the photos are rendered 2x supersampled: a pixel whose centre shows the wall can be
+    part occluder). The best any per-photo detection can do."""
+    import cv2
+
+    from gltex.io.masks import mask_path
+
+    kernel = np.ones((2 * grow + 1, 2 * grow + 1), np.uint8)
+    for cam, occ in zip(smp.cameras, train.tree):
+        occ = occ.astype(np.uint8)
+        if grow > 0:
+            occ = cv2.dilate(occ, kernel)
+        path = mask_path(folder, cam.name)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        cv2.imwrite(str(path), np.where(occ > 0, 0, 255).astype(np.uint8))
+    return folder
+
+
+MIN_SPLIT_PIXELS = 200  # views with fewer pixels in a split region are left out of it
+
+
+class Best3Split:
+    """The held-out views' ground truth and their best3 pixels split by what the training
+    photos saw (computed once per sample): ``clear`` = best3 points that at least one
+    training photo sees clear of the occluders (the bench's best3 region), ``none`` =
+    best3 points that every training photo seeing the wall point there sees the occluder
+    instead (only hole filling or an occluded photo can paint them)."""
+
+    def __init__(self, gl, smp, train):
+        from gltex.sample.evaluation import _surface_masks
+
+        self.views = []
+        for cam in smp.eval_cameras:
+            gt = smp.render_gt(gl, cam, outputs=("rgb", "mask", "labels", "depth"))
+            seen, _, best3 = _surface_masks(smp, train, cam, gt.labels, gt.depth)
+            b3 = best3 & gt.mask & (gt.labels > 0)
+            self.views.append((cam, gt.rgb.astype(np.float32) / 255.0, b3 & seen,
+                               b3 & ~seen))
+
+    def counts(self) -> tuple[int, int]:
+        """(best3 pixels some photo sees clear, best3 pixels none does), all views."""
+        return (sum(int(v[2].sum()) for v in self.views),
+                sum(int(v[3].sum()) for v in self.views))
+
+    def share_none(self) -> float:
+        n = sum(int(v[3].sum()) for v in self.views)
+        return n / max(n + sum(int(v[2].sum()) for v in self.views), 1)
+
+    def score(self, gl, model) -> dict:
+        """Pixel-weighted mean PSNR (after gain, per view) over ``clear`` and ``none``."""
+        vals: dict[str, list] = {"clear": [], "none": []}
+        for cam, ref, clear, none in self.views:
+            if not (clear.any() or none.any()):
+                continue
+            pred = render_model(gl, model, cam, outputs=("rgb",)).rgb.astype(np.float32)
+            for key, m in (("clear", clear), ("none", none)):
+                if m.sum() >= MIN_SPLIT_PIXELS:  # a gain per channel fits a few exactly
+                    vals[key].append((psnr_after_gain(pred / 255.0, ref, m), int(m.sum())))
+        return {k: float(np.average([a for a, _ in v], weights=[b for _, b in v]))
+                if v else float("nan") for k, v in vals.items()}
+
+
+def bench_sample(root: Path, small: bool, occluders: str = "default",
+                 modes: list[str] | None = None, oracle: bool = False,
+                 oracle_grow: int = 1) -> None:
     if not (root / "scene.json").is_file():
         t0 = time.perf_counter()
         generate_sample(root, small=small, occluders=occluders)
@@ -61,26 +130,46 @@ def bench_sample(root: Path, small: bool, occluders: str = "default") -> None:
           f"{scene.cameras[0].intrinsics.width}x{scene.cameras[0].intrinsics.height}, "
           f"{scene.mesh.n_faces} triangles, {len(smp.eval_cameras)} held-out views")
     train = training_visibility(gl, smp)
+    runs = [(name, MODES[name], scene) for name in (modes or list(MODES))]
+    split = None
+    if oracle:
+        folder = write_oracle_masks(smp, train, root / "oracle_masks", oracle_grow)
+        gt_scene = load_scene(root / "mesh.ply", root / "sparse", root / "images",
+                              masks=folder)
+        runs += [(name + "/gt", MODES[name], gt_scene)
+                 for name in (modes or list(MODES)) if name != "naive"]
+        split = Best3Split(gl, smp, train)
     rows = {}
-    for name, run in MODES.items():
+    for name, run, sc in runs:
         t0, c0 = time.perf_counter(), time.process_time()
-        res = run(scene, gl)
+        res = run(sc, gl)
         dt, cpu = time.perf_counter() - t0, time.process_time() - c0
         occ = res.report.get("timings_s", {}).get("occluders_s", 0.0)
         rows[name] = summarize(evaluate_model(gl, smp, res.model, train)) | {
             "seconds": dt, "cpu": cpu, "occluders_s": occ}
+        if split is not None:
+            rows[name] |= {f"b3_{k}": v for k, v in split.score(gl, res.model).items()}
+        print(f"  {name}: {dt:.1f} s", flush=True)
     r0 = next(iter(rows.values()))
     print(f"seen pixels hidden by the tree in one of their 3 best photos: "
           f"{100 * r0['best3_fraction']:.2f} %, in at least one photo: "
           f"{100 * r0['occluder_fraction']:.2f} %")
-    print(f"\n{'mode':10} {'PSNR dB':>8} {'vs naive':>9} {'SSIM':>6} {'coverage':>9} "
-          f"{'best3':>7} {'occluder':>9} {'rest':>7} {'best3-rest':>10} {'time s':>7} "
-          f"{'cpu s':>6} {'detect s':>8}")
-    base = rows["naive"]["psnr"]
+    if split is not None:
+        print(f"best3 points of the held-out views that no training photo sees clear: "
+              f"{100 * split.share_none():.2f} % ({split.counts()[1]} of "
+              f"{sum(split.counts())} pixels; outside every region below but 'b3 none'); "
+              f"/gt rows: oracle masks (ground-truth occluders grown by {oracle_grow} px)")
+    print(f"\n{'mode':13} {'PSNR dB':>8} {'vs naive':>9} {'SSIM':>6} {'coverage':>9} "
+          f"{'best3':>7} {'occluder':>9} {'rest':>7} {'best3-rest':>10} "
+          + (f"{'b3 clear':>8} {'b3 none':>8} " if split is not None else "")
+          + f"{'time s':>7} {'cpu s':>6} {'detect s':>8}")
+    base = rows["naive"]["psnr"] if "naive" in rows else float("nan")
     for name, r in rows.items():
-        print(f"{name:10} {r['psnr']:8.2f} {r['psnr'] - base:+9.2f} {r['ssim']:6.3f} "
+        extra = (f"{r.get('b3_clear', float('nan')):8.2f} {r.get('b3_none', float('nan')):8.2f} "
+                 if split is not None else "")
+        print(f"{name:13} {r['psnr']:8.2f} {r['psnr'] - base:+9.2f} {r['ssim']:6.3f} "
               f"{r['coverage']:9.4f} {r['psnr_best3']:7.2f} {r['psnr_occluder']:9.2f} "
-              f"{r['psnr_rest']:7.2f} {r['psnr_best3'] - r['psnr_rest']:+10.2f} "
+              f"{r['psnr_rest']:7.2f} {r['psnr_best3'] - r['psnr_rest']:+10.2f} {extra}"
               f"{r['seconds']:7.1f} {r['cpu']:6.1f} {r['occluders_s']:8.1f}")
     print("time s: wall clock; cpu s: this process's CPU time (all its threads, llvmpipe's "
           "included), steadier than wall time on a shared machine; detect s: the detection "
@@ -139,10 +228,22 @@ def main() -> None:
     ap.add_argument("--holdout", default="3", help="Sceaux photos to hold out (indices)")
     ap.add_argument("--sceaux-mesh", default="mesh.ply")
     ap.add_argument("--no-sample", action="store_true")
+    ap.add_argument("--modes", default=None,
+                    help=f"comma-separated sample modes (default all: {','.join(MODES)})")
+    ap.add_argument("--oracle-masks", action="store_true",
+                    help="also texture the sample with its ground-truth occluder masks as "
+                    "user masks (rows NAME/gt) and split best3 by whether a photo sees it "
+                    "clear")
+    ap.add_argument("--oracle-grow", type=int, default=1,
+                    help="pixels the ground-truth occluder masks are grown by")
     args = ap.parse_args()
     if not args.no_sample:
         root = args.sample or Path(tempfile.mkdtemp(prefix="gltex-bench-"))
-        bench_sample(root, args.small, args.occluders)
+        modes = None if args.modes is None else args.modes.split(",")
+        if modes is not None and set(modes) - set(MODES):
+            ap.error(f"unknown modes {sorted(set(modes) - set(MODES))}; known: {list(MODES)}")
+        bench_sample(root, args.small, args.occluders, modes, args.oracle_masks,
+                     args.oracle_grow)
     if args.sceaux:
         bench_sceaux([int(x) for x in args.holdout.split(",")], args.sceaux_mesh)
 
