@@ -10,7 +10,9 @@ photos no occluder touches must get (almost) nothing. The car is measured apart:
 is one flat paint standing 1 m before the wall, so the neighbours mostly see it over the
 same wall points and photo-consistency finds its parallax edges and its window band;
 growing them over the contested pixels of their colour finds about half of it (recall
-0.53 on this sample, 0.24 without the growing).
+0.53 on this sample, 0.24 without the growing), and placing the detections in 3-D and
+marking them in every photo (``gltex.zbuffer.occluder_points``) 0.74 (precision 0.94,
+tree recall 0.985; 0.961 / 0.920 without).
 """
 
 from __future__ import annotations
@@ -87,10 +89,10 @@ def test_detected_mask_matches_the_tree(hard_sample):
     # over the tree's pixels
     precision, recall = (tp + car_found) / max(tp + car_found + fp, 1), tp / max(tp + fn, 1)
     assert tp > 20000  # the tree is there to be found
-    assert precision >= 0.9, (precision, recall)
-    assert recall >= 0.9, (precision, recall)
+    assert precision >= 0.92, (precision, recall)
+    assert recall >= 0.95, (precision, recall)
     assert max(clean_photos_hit) < 0.002  # photos without occluders keep (nearly) everything
-    assert car > 20000 and car_found / car >= 0.5, (car, car_found)  # see the module doc
+    assert car > 20000 and car_found / car >= 0.7, (car, car_found)  # see the module doc
 
 
 def test_score_follows_the_consensus():

@@ -28,7 +28,15 @@ wall itself looks the same in all of them. So, for every photo (the *target*):
    contests (sees another colour at), up to the target's colour edges: a flat-painted
    car agrees with the neighbours that see it over the same wall points, so step 4 finds
    only its edges and details; and small regions that detected pixels enclose are filled
-   (an occluder's inside that the neighbours saw the occluder at too).
+   (an occluder's inside that the neighbours saw the occluder at too);
+6. the detections are placed in 3-D (``gltex.zbuffer.occluder_points``: on each detected
+   pixel's ray, the depth in front of the surface where at least 3 neighbours show its
+   colour) and every photo marks the pixels where those points stand in front of its
+   surface and it shows their colour, then grows them as in 5: a car that a photo sees
+   at its edge, or whose body only agrees, is found from the details other photos
+   detected. A first-pass region that the points mark on under 10 % of its pixels is
+   dropped (a ghost: a wall point the neighbours see behind an occluder). On the hard
+   sample: car recall 0.53 -> 0.74, tree recall 0.92 -> 0.985, precision 0.96 -> 0.94.
 
 The result is a soft occlusion per photo, float32 in [0, 1] on the reduced grid
 (``OcclusionMask``; ``full()`` bilinearly up to photo size). Consumers use
@@ -48,6 +56,7 @@ import numpy as np
 
 from gltex.camera import Camera, Intrinsics, gl_matrix_bytes
 from gltex.gl.context import GLContext
+from gltex.zbuffer.occluder_points import median_log, occluder_points, splat_points
 
 HARD_THRESHOLD = 0.5   # occlusion at or above which a pixel is ignored (hard mask)
 MEDIAN = 5             # median filter (reduced pixels) over the score: texture speckles out
@@ -63,7 +72,12 @@ class DetectionSettings:
     part of a log-RGB difference (the chroma part counts fully; ``occlusion_score``);
     affine_gain: neighbours matched to the target by a gain and an offset per channel
     before the log gain (haze, glare); grow_regions: detected regions grown over the
-    contested pixels of their colour (``_grow_regions``: a flat-painted car)."""
+    contested pixels of their colour (``_grow_regions``: a flat-painted car); points3d:
+    the detections placed in 3-D and marked in every photo (``splatted`` in
+    ``detect_occluders``, ``gltex.zbuffer.occluder_points``): points_min_agree neighbours
+    must show a detected pixel's colour at its depth, points_colour: a photo marks a point
+    only where it shows the point's colour, points_confirm: a first-pass region the points
+    mark on less than this share of its pixels is dropped (a ghost)."""
 
     neighbours: int = 5
     grid: int = 320
@@ -76,6 +90,10 @@ class DetectionSettings:
     lum_weight: float = 0.7
     affine_gain: bool = True
     grow_regions: bool = True
+    points3d: bool = True
+    points_min_agree: int = 3
+    points_colour: bool = True
+    points_confirm: float = 0.1
 
 
 @dataclass(frozen=True, eq=False)
@@ -347,21 +365,13 @@ def _affine_match(rgb: np.ndarray, target: np.ndarray, ok: np.ndarray) -> np.nda
     return out
 
 
-def occlusion_score(target: np.ndarray, warped: Sequence[np.ndarray], tol: float,
-                    lum_weight: float = 1.0, affine: bool = False,
-                    return_contested: bool = False):
-    """Soft occlusion (h, w) in [0, 1] of the target's reduced photo (h, w, 3) in [0, 1]
-    from its neighbours warped into it ((h, w, 4): rgb + valid), see the module doc.
-    ``lum_weight`` scales the brightness part of every log-RGB difference (the chroma part
-    stays): under 1, a point that only looks brighter or darker from another side
-    (specular slate, glass, glare) disagrees less than one whose colour changes.
-    ``affine``: each neighbour's colours first mapped onto the target's by a gain and an
-    offset per channel (``_affine_match``: haze, glare), then the per-pair log gain.
-    ``return_contested``: also return the pixels some neighbour disagrees with the target
-    at (bool) and the target's log RGB (3, h, w) as compared (for ``_grow_regions``)."""
-    h, w = target.shape[:2]
-    if len(warped) < 2:
-        return np.zeros((h, w), np.float32)
+def _pair_logs(target: np.ndarray, warped: Sequence[np.ndarray], lum_weight: float,
+               affine: bool):
+    """The target's reduced photo (h, w, 3) and its warped neighbours ((h, w, 4): rgb +
+    valid) as compared: (target log RGB (3, h, w), per neighbour its log RGB (3, h, w)
+    matched to the target (``affine``: gain and offset per channel, then the per-pair log
+    gain; 1e3 where not valid), per neighbour its valid (h, w) bool (the whole 3 x 3
+    window seen)), brightness parts scaled by ``lum_weight``, all 3 x 3 box means."""
     big = np.float32(1e3)
     box = (3, 3)
     tb = cv2.blur(target.astype(np.float32), box)
@@ -385,20 +395,48 @@ def occlusion_score(target: np.ndarray, warped: Sequence[np.ndarray], tol: float
         lj = _weigh_luminance(lj, lum_weight)
         logs.append(np.ascontiguousarray(np.where(ok[None], lj, big), np.float32))
         valid.append(ok)
-    lt = _weigh_luminance(lt, lum_weight)
-    K = len(logs)
-    # target vs neighbour, tolerant to a pixel of misregistration: how far the target's
-    # log colour lies outside the range the neighbour takes over the 3 x 3 pixels around
-    # (per channel, the largest channel counts)
+    return _weigh_luminance(lt, lum_weight), logs, valid
+
+
+def _target_distances(lt: np.ndarray, logs: Sequence[np.ndarray],
+                      valid: Sequence[np.ndarray]) -> np.ndarray:
+    """(K, h, w) target vs neighbour, tolerant to a pixel of misregistration: how far the
+    target's log colour lies outside the range the neighbour takes over the 3 x 3 pixels
+    around (per channel, the largest channel counts); 1e3 where the neighbour is not
+    valid."""
+    big = np.float32(1e3)
     kernel = np.ones((3, 3), np.uint8)
-    d_t = np.empty((K, h, w), np.float32)
-    for j in range(K):
+    h, w = lt.shape[1:]
+    d_t = np.empty((len(logs), h, w), np.float32)
+    for j in range(len(logs)):
         out = np.zeros((h, w), np.float32)
         for c in range(3):
             lo = cv2.erode(logs[j][c], kernel, borderType=cv2.BORDER_REPLICATE)
             hi = cv2.dilate(logs[j][c], kernel, borderType=cv2.BORDER_REPLICATE)
             np.maximum(out, np.maximum(lo - lt[c], lt[c] - hi), out=out)
         d_t[j] = np.where(valid[j], out, big)
+    return d_t
+
+
+def occlusion_score(target: np.ndarray, warped: Sequence[np.ndarray], tol: float,
+                    lum_weight: float = 1.0, affine: bool = False,
+                    return_contested: bool = False):
+    """Soft occlusion (h, w) in [0, 1] of the target's reduced photo (h, w, 3) in [0, 1]
+    from its neighbours warped into it ((h, w, 4): rgb + valid), see the module doc.
+    ``lum_weight`` scales the brightness part of every log-RGB difference (the chroma part
+    stays): under 1, a point that only looks brighter or darker from another side
+    (specular slate, glass, glare) disagrees less than one whose colour changes.
+    ``affine``: each neighbour's colours first mapped onto the target's by a gain and an
+    offset per channel (``_affine_match``: haze, glare), then the per-pair log gain.
+    ``return_contested``: also return the pixels some neighbour disagrees with the target
+    at (bool) and the target's log RGB (3, h, w) as compared (for ``_grow_regions``)."""
+    h, w = target.shape[:2]
+    if len(warped) < 2:
+        return np.zeros((h, w), np.float32)
+    big = np.float32(1e3)
+    lt, logs, valid = _pair_logs(target, warped, lum_weight, affine)
+    K = len(logs)
+    d_t = _target_distances(lt, logs, valid)
     agree = np.zeros((K, K, h, w), bool)              # neighbours agreeing with each other
     for a in range(K):
         for b in range(a + 1, K):
@@ -483,6 +521,38 @@ def _fill_holes(score: np.ndarray, max_fraction: float = 0.02) -> np.ndarray:
     return out
 
 
+def _confirmed(score: np.ndarray, marks: np.ndarray, share: float) -> np.ndarray:
+    """The score with the detected regions (hard, 8-connected) that the 3-D occluder
+    points mark on less than ``share`` of their pixels set to 0: a region no photo's
+    detections stand in front of the surface at is a wall point the neighbours see behind
+    an occluder (a ghost), not one."""
+    hard = score >= HARD_THRESHOLD
+    if share <= 0 or not hard.any():
+        return score
+    n, lab = cv2.connectedComponents(hard.astype(np.uint8), connectivity=8)
+    size = np.bincount(lab[hard], minlength=n)
+    hit = np.bincount(lab[hard & marks], minlength=n)
+    drop = hit < share * np.maximum(size, 1)
+    drop[0] = False
+    return np.where(drop[lab] & hard, 0.0, score).astype(np.float32)
+
+
+def _log_gains(target: np.ndarray, warped: Sequence[np.ndarray]) -> list[np.ndarray]:
+    """Per warped neighbour the (3,) log gain onto the target's colours: the median log
+    ratio of the 3 x 3 box means over the pixels it sees (zeros where under 16)."""
+    tb = np.log(cv2.blur(target.astype(np.float32), (3, 3)) + np.float32(0.02))
+    out = []
+    for wp in warped:
+        ok = wp[..., 3] > 0.5
+        idx = np.flatnonzero(ok)[::max(1, int(ok.sum()) // 20000)]
+        if idx.size < 16:
+            out.append(np.zeros(3, np.float32))
+            continue
+        lj = np.log(cv2.blur(np.ascontiguousarray(wp[..., :3]), (3, 3)) + np.float32(0.02))
+        out.append(np.median(tb.reshape(-1, 3)[idx] - lj.reshape(-1, 3)[idx], axis=0))
+    return out
+
+
 PhotoOf = Callable[[int], np.ndarray]
 BuffersOf = Callable[[Camera], tuple]  # camera -> (labels uint32, depth float32) buffers
 KeepOf = Callable[[int], "np.ndarray | None"]
@@ -525,35 +595,74 @@ def detect_occluders(gl: GLContext, cameras: Sequence[Camera], face_normals: np.
                               settings.max_angle_deg)
     warper = _Warper(gl, smalls, depths, settings)
     rays: dict[tuple, np.ndarray] = {}  # undistorted rays of the reduced grid, per lens
+    aux: dict[int, tuple] = {}  # per photo: (contested, its log RGB, neighbours' log gains)
 
-    def score_of(i: int) -> np.ndarray:
+    def rays_of(i: int) -> np.ndarray:
+        """(h, w, 2) undistorted normalised coordinates of photo i's reduced pixels."""
+        k = small_cams[i].intrinsics
+        key = (k.width, k.height, k.fx, k.fy, k.cx, k.cy, tuple(k.dist))
+        if key not in rays:
+            h, w = depths[i].shape
+            ys, xs = np.mgrid[0:h, 0:w]
+            px = np.stack([xs.ravel(), ys.ravel()], 1).astype(np.float64)
+            rays[key] = k.undistort(k.normalized_from_pixels(px)).reshape(h, w, 2)
+        return rays[key]
+
+    def warps_of(i: int) -> tuple[np.ndarray, list[np.ndarray]]:
+        """(where photo i sees the mesh on its reduced grid, its neighbours warped in)."""
         cam, d = cameras[i], depths[i]
         h, w = d.shape
         ok = d > 0
         pos = np.zeros((h, w, 4), np.float32)
         if ok.any():
-            k = small_cams[i].intrinsics
-            key = (k.width, k.height, k.fx, k.fy, k.cx, k.cy, tuple(k.dist))
-            if key not in rays:
-                ys, xs = np.mgrid[0:h, 0:w]
-                px = np.stack([xs.ravel(), ys.ravel()], 1).astype(np.float64)
-                rays[key] = k.undistort(k.normalized_from_pixels(px)).reshape(h, w, 2)
-            xc = np.concatenate([rays[key][ok], np.ones((int(ok.sum()), 1))], 1)
+            xc = np.concatenate([rays_of(i)[ok], np.ones((int(ok.sum()), 1))], 1)
             xc *= d[ok].astype(np.float64)[:, None]
             pos[ok, :3] = (xc - cam.pose.t) @ cam.pose.R - origin  # camera -> world
             pos[ok, 3] = 1.0
         nrm = np.zeros((h, w, 4), np.float32)
         nrm[..., :3] = nrms[i]
         warper.set_target(pos, nrm)
-        warped = [warper.warp(cameras[j], int(j), depths[j].shape[::-1], factors[j], origin)
-                  for j in neigh[i]]
+        return ok, [warper.warp(cameras[j], int(j), depths[j].shape[::-1], factors[j],
+                                origin) for j in neigh[i]]
+
+    def score_of(i: int) -> np.ndarray:
+        ok, warped = warps_of(i)
         res = occlusion_score(smalls[i], warped, settings.tol, settings.lum_weight,
                               settings.affine_gain, return_contested=True)
         score, contested, lt = res if isinstance(res, tuple) else (res, None, None)
         score[~ok] = 0.0
+        if contested is not None:
+            aux[i] = (contested & ok, lt, _log_gains(smalls[i], warped))
         if settings.grow_regions and contested is not None:
             score = _grow_regions(score, contested & ok, lt, settings.tol)
         return _fill_holes(score)
+
+    def splatted(scores: list[np.ndarray]) -> list[np.ndarray]:
+        """Every photo's scores with the 3-D occluder points of all photos' detections
+        marked (``gltex.zbuffer.occluder_points``), then grown and filled again."""
+        blurred = [cv2.blur(sm, (3, 3)) for sm in smalls]
+        pts, cols = [np.zeros((0, 3))], [np.zeros((0, 3), np.float32)]
+        for i in aux:
+            p, c = occluder_points(
+                small_cams[i], rays_of(i), depths[i], blurred[i],
+                scores[i] >= HARD_THRESHOLD,
+                [(small_cams[j], depths[j], blurred[j]) for j in neigh[i]], settings.tol,
+                settings.lum_weight, aux[i][2], min_agree=settings.points_min_agree)
+            pts.append(p)
+            cols.append(c - median_log(blurred[i], depths[i], settings.lum_weight))
+        allpts, allcols = np.concatenate(pts), np.concatenate(cols)
+        out = []
+        for i in range(n):
+            marks = splat_points(small_cams[i], depths[i], allpts,
+                                 colours=allcols if settings.points_colour else None,
+                                 blurred=blurred[i], tol=settings.tol,
+                                 lum_weight=settings.lum_weight)
+            sc = _confirmed(scores[i], marks, settings.points_confirm)
+            sc = np.maximum(sc, marks.astype(np.float32))
+            if settings.grow_regions and i in aux:
+                sc = _grow_regions(sc, aux[i][0], aux[i][1], settings.tol)
+            out.append(_fill_holes(sc))
+        return out
 
     try:
         scores = []
@@ -576,6 +685,8 @@ def detect_occluders(gl: GLContext, cameras: Sequence[Camera], face_normals: np.
                     warper.set_depth(j, np.where(grown, 0.0, depths[j]))
             for i in redo:
                 scores[i] = np.minimum(scores[i], score_of(i))
+        if settings.points3d:
+            scores = splatted(scores)
     finally:
         warper.release()
     return [OcclusionMask(sc, f, cam.intrinsics.size)
