@@ -94,3 +94,60 @@ def test_page_fill_with_triangles_in_the_padding_fills_rectangle_by_rectangle():
     got = color.copy()
     assert fill_page(got, info, rects, 50, (0, 255, 0), pad=PAD) == exp_stats
     np.testing.assert_array_equal(got, expected)
+
+
+def _plain_hole_map(inside, seen, max_hole, pad):
+    """The classification spelt out with boolean masks and cv2's 32-bit labels: kind,
+    small, large and band masks, the components' stats and which are small."""
+    import cv2
+
+    from gltex.texturing.holes import BAND, LARGE, SEEN, SMALL
+
+    holes = inside & ~seen
+    n, lab, st, _ = cv2.connectedComponentsWithStats(holes.astype(np.uint8), 8,
+                                                     ltype=cv2.CV_32S)
+    small_lab = np.zeros(n, bool)
+    small_lab[1:] = st[1:, cv2.CC_STAT_AREA] <= max_hole
+    fill = small_lab[lab] & holes
+    band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),
+                      iterations=pad).astype(bool) & ~inside
+    kind = np.zeros(inside.shape, np.uint8)
+    kind[band], kind[seen], kind[holes], kind[fill] = BAND, SEEN, LARGE, SMALL
+    return kind, fill, holes & ~fill, band, st, small_lab
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_hole_map_equals_a_plain_classification(seed):
+    import cv2
+
+    from gltex.texturing.holes import hole_map
+
+    rng = np.random.default_rng(10 + seed)
+    color, info, rects = _page(rng, h=300, w=300)
+    inside, seen = info[..., 2] > 127, (info[..., 2] > 127) & (color[..., 3] > 0)
+    for max_hole in (3, 40, 10 ** 6):
+        kind, fill, large, band, st, small = _plain_hole_map(inside, seen, max_hole, PAD)
+        hm = hole_map(inside, seen, max_hole, PAD)
+        np.testing.assert_array_equal(hm.kind, kind)
+        for got, mask in ((hm.small_idx, fill), (hm.large_idx, large), (hm.band_idx, band),
+                          (hm.near_idx, ~seen)):
+            np.testing.assert_array_equal(got, np.flatnonzero(mask))
+        np.testing.assert_array_equal(hm.cstats, st)
+        np.testing.assert_array_equal(hm.small, small)
+        assert (hm.n_inside, hm.n_seen) == (inside.sum(), seen.sum())
+        # nearest seen texels: cv2's labels, each a seen texel at the distance given
+        dist, lab = cv2.distanceTransformWithLabels((~seen).astype(np.uint8), cv2.DIST_L2,
+                                                    3, labelType=cv2.DIST_LABEL_PIXEL)
+        np.testing.assert_array_equal(hm.near_src,
+                                      np.flatnonzero(seen)[lab[~seen] - 1])
+        np.testing.assert_array_equal(hm.near_dist, dist[~seen])
+
+
+def test_hole_labels_past_16_bits_fall_back_to_32():
+    from gltex.texturing.holes import hole_components
+
+    holes = np.zeros((600, 600), bool)
+    holes[::2, ::2] = True  # 90,000 isolated texels: more labels than 16 bits hold
+    n, lab, st = hole_components(holes)
+    assert n == 90_001 and lab.max() == 90_000
+    assert (st[1:, 4] == 1).all()

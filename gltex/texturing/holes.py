@@ -128,42 +128,58 @@ def _index(mask: np.ndarray) -> np.ndarray:
 INLINE_TEXELS = 16384  # rectangles up to this size search nearest colours on this thread
 
 
+def hole_components(holes: np.ndarray):
+    """cv2.connectedComponentsWithStats(holes, 8) (labels, stats): with 16-bit labels
+    while they fit (several times faster; cv2 raises when they would overflow: then
+    32-bit ones, the same labels)."""
+    img = holes.view(np.uint8) if holes.dtype == bool else holes
+    try:
+        n, lab, st, _ = cv2.connectedComponentsWithStats(img, 8, ltype=cv2.CV_16U)
+    except cv2.error:
+        n, lab, st, _ = cv2.connectedComponentsWithStats(img, 8, ltype=cv2.CV_32S)
+    return n, lab, st
+
+
 def hole_map(inside: np.ndarray, seen: np.ndarray, max_hole_texels: int, pad: int,
              band: np.ndarray | None = None, *, components: bool = True) -> HoleMap:
     """Classify the texels of one rectangle (see HoleMap); ``seen`` must not be empty.
     Holes are 8-connected unseen regions inside the triangles. ``band`` (the padding
     band, when the caller has it) saves dilating ``inside`` again. ``components=False``:
     when all the holes together are small, they are all small holes and are not labelled
-    (``cstats`` / ``small`` empty; the kinds are the same), what a one-shot fill needs."""
+    (``cstats`` / ``small`` empty; the kinds are the same), what a one-shot fill needs.
+    The work is per texel only in cv2 calls and index lists (no whole-rectangle masks
+    assigned by boolean indexing)."""
     # the nearest-seen search (one cv2 call, the GIL released) beside the hole labelling;
     # on a small rectangle handing it to a thread costs more than it saves
     inline = inside.size <= INLINE_TEXELS
     nearest = None if inline else thread_pool().submit(nearest_sources, seen, True)
-    holes = inside & ~seen
-    fill = np.zeros_like(holes)
+    inside8, seen8 = inside.view(np.uint8), seen.view(np.uint8)
+    holes8 = cv2.subtract(inside8, seen8)  # seen lies inside
+    hole_idx = np.flatnonzero(holes8)
     cstats, small = np.zeros((0, 5), np.int32), np.zeros(0, bool)
-    n_holes = int(np.count_nonzero(holes))
-    if n_holes and not components and n_holes <= max_hole_texels:
-        fill = holes  # every component is at most as large as all of them together
-    elif n_holes:
-        n, lab, cstats, _ = cv2.connectedComponentsWithStats(holes.astype(np.uint8), 8)
+    fill_h = np.zeros(hole_idx.size, bool)  # which holes are small
+    if hole_idx.size and not components and hole_idx.size <= max_hole_texels:
+        fill_h[:] = True  # every component is at most as large as all of them together
+    elif hole_idx.size:
+        n, lab, cstats = hole_components(holes8)
         small = np.zeros(n, bool)
         small[1:] = cstats[1:, cv2.CC_STAT_AREA] <= max_hole_texels
-        hole_idx = np.flatnonzero(holes)
-        fill.reshape(-1)[hole_idx] = small[lab.reshape(-1)[hole_idx]]
+        fill_h = small[lab.reshape(-1)[hole_idx]]
     if band is None:
-        band = cv2.dilate(inside.astype(np.uint8), np.ones((3, 3), np.uint8),
-                          iterations=pad).astype(bool) & ~inside
-    kind = np.zeros(inside.shape, np.uint8)
-    kind[band] = BAND
-    kind[seen] = SEEN
-    kind[holes] = LARGE
-    kind[fill] = SMALL
+        band8 = cv2.subtract(cv2.dilate(inside8, np.ones((3, 3), np.uint8),
+                                        iterations=pad), inside8)
+    else:
+        band8 = band.view(np.uint8) if band.dtype == bool else band
+    # FAR 0, BAND 1, SEEN 2, LARGE 4 by addition; SMALL 3 on the small holes below
+    kind = cv2.add(cv2.add(band8, cv2.add(seen8, seen8)), cv2.multiply(holes8, 4))
+    small_idx, large_idx = hole_idx[fill_h], hole_idx[~fill_h]
+    kind.reshape(-1)[small_idx] = SMALL
     q, src, dist = nearest_sources(seen, True) if inline else nearest.result()
-    return HoleMap(kind, _narrow(q, inside.size), _narrow(src, inside.size),
-                   _index(fill), _index(holes & ~fill),
-                   _index(band), cstats, small, int(max_hole_texels), int(pad),
-                   int(inside.sum()), int(seen.sum()), dist)
+    size = inside.size
+    return HoleMap(kind, _narrow(q, size), _narrow(src, size), _narrow(small_idx, size),
+                   _narrow(large_idx, size), _index(band8.view(bool)), cstats, small,
+                   int(max_hole_texels), int(pad), int(cv2.countNonZero(inside8)),
+                   int(cv2.countNonZero(seen8)), dist)
 
 
 _CHAMFER_STEP = 0.955  # cv2's 3x3 L2 mask: the cheapest step, so a path of length d
@@ -297,7 +313,7 @@ def _components_near(inside, seen, touch, max_hole: int, limit: float):
         if (y1 - y0) * (x1 - x0) > limit:
             return None
         holes = inside[y0:y1, x0:x1] & ~seen[y0:y1, x0:x1]
-        n, lab, st, _ = cv2.connectedComponentsWithStats(holes.astype(np.uint8), 8)
+        n, lab, st = hole_components(holes)
         ty0, ty1, tx0, tx1 = touch
         hit = np.unique(lab[ty0 - y0:ty1 - y0, tx0 - x0:tx1 - x0])
         hit = hit[hit > 0]
@@ -365,8 +381,8 @@ def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
     outside the triangles take the nearest seen colour, opaque within ``pad`` texels of
     the triangles, so bilinear lookups at triangle edges do not pull in background.
     ``inpaint(rgba, fill, hole_stats, small)`` inpaints the RGB of the ``fill`` texels of
-    the nearest-filled rectangle in place (default: over the whole rectangle;
-    gltex.texturing.rect_update passes one that works on crops, with the same texels).
+    the nearest-filled rectangle in place (default: over the whole rectangle; the
+    reference that ``fill_page`` and ``rect_update.fill_rect_fast`` match).
     """
     return fill_rect_mapped(color, info, max_hole_texels, unseen_rgb, pad, inpaint=inpaint,
                             components=inpaint is not _inpaint_whole)[0]
@@ -430,7 +446,7 @@ def _small_holes(inside: np.ndarray, seen: np.ndarray, n_holes: int, max_hole: i
     holes = inside & ~seen
     if n_holes <= max_hole:
         return holes, None
-    n, lab, st, _ = cv2.connectedComponentsWithStats(holes.view(np.uint8), 8)
+    n, lab, st = hole_components(holes)
     small = np.zeros(n, bool)
     small[1:] = st[1:, cv2.CC_STAT_AREA] <= max_hole
     fill = small[lab] & holes

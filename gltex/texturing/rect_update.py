@@ -28,9 +28,22 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from gltex.texturing.holes import (ALPHA_MASK, BAND, INPAINT_RADIUS, LARGE, RGB_MASK, SEEN,
-                                 SMALL, FillStats, HoleMap, fill_rect, fill_rect_mapped,
-                                 hole_map, rgb32, texels32, update_hole_map)
+from gltex.texturing.holes import (
+    ALPHA_MASK,
+    BAND,
+    INPAINT_RADIUS,
+    LARGE,
+    RGB_MASK,
+    SEEN,
+    SMALL,
+    FillStats,
+    HoleMap,
+    fill_rect,
+    hole_map,
+    rgb32,
+    texels32,
+    update_hole_map,
+)
 from gltex.texturing.threads import thread_pool
 
 MAX_APPROX_STEPS = 2
@@ -92,40 +105,62 @@ _INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may inte
 _INPAINT_DEPENDS = 2 * INPAINT_RADIUS + 1
 
 
-def _inpaint_crops(rgba: np.ndarray, fill: np.ndarray, stats: np.ndarray,
-                   small: np.ndarray) -> None:
-    """cv2.inpaint (Telea, holes.fill_rect's radius) of the ``fill`` texels of ``rgba``'s
-    RGB in place, run on crops around clusters of the small holes (holes closer than the
-    inpainting's reach share a crop, each crop has that reach as margin) instead of the
-    whole rectangle: the same texels."""
-    _inpaint_slices(rgba, fill, _small_hole_clusters(fill.shape, stats, small), rgba)
-
-
 def _inpaint_slices(rgba: np.ndarray, fill: np.ndarray, crops: list, out: np.ndarray
                     ) -> None:
     """cv2.inpaint (Telea) of the ``fill`` texels of ``rgba``'s RGB within each crop
     (slices, disjoint: ``_small_hole_clusters``' crops), side by side on the thread pool;
-    written into ``out``'s RGB after all are done (``out`` may be ``rgba``)."""
+    written into ``out``'s RGB after all are done (``out`` may be ``rgba``). ``fill``:
+    a mask, or the HoleMap's kinds (the SMALL ones are filled)."""
     def inpaint(sl):
-        m = fill[sl]
-        return sl, m, cv2.inpaint(np.ascontiguousarray(rgba[sl][..., :3]), m.astype(np.uint8),
+        m = fill[sl] if fill.dtype == bool else fill[sl] == SMALL
+        return sl, m, cv2.inpaint(np.ascontiguousarray(rgba[sl][..., :3]), m.view(np.uint8),
                                   INPAINT_RADIUS, cv2.INPAINT_TELEA)
     for sl, m, crop in list(thread_pool().map(inpaint, crops)):
         out[sl][m, :3] = crop[m]
 
 
+def fill_mapped(color: np.ndarray, hm: HoleMap, unseen_rgb) -> None:
+    """Fill ``color`` (h, w, 4) uint8, C-contiguous, in place as ``holes.fill_rect``
+    does, from its HoleMap ``hm`` (``hole_map`` with the holes' components): each texel
+    not seen takes the RGB of its nearest seen texel, the small holes are inpainted on
+    crops around their clusters, then small holes and the padding band become opaque
+    and large holes ``unseen_rgb`` with alpha 0. Only the texels not seen are touched
+    (index lists, no copy of the rectangle)."""
+    flat = texels32(color).reshape(-1)
+    q = hm.near_idx
+    flat[q] = (flat[hm.near_src] & RGB_MASK) | (flat[q] & ALPHA_MASK)
+    if hm.small_idx.size:
+        if hm.crops is None:
+            hm.crops = _small_hole_clusters(hm.kind.shape, hm.cstats, hm.small)
+        _inpaint_slices(color, hm.kind, hm.crops, color)
+        flat[hm.small_idx] |= ALPHA_MASK
+    flat[hm.band_idx] |= ALPHA_MASK
+    flat[hm.large_idx] = rgb32(unseen_rgb)  # alpha 0
+
+
 def fill_rect_fast(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
                    unseen_rgb=(255, 0, 255), pad: int = 2, *, check: bool = False
                    ) -> tuple[FillStats, HoleMap | None]:
-    """holes.fill_rect, the same texels, faster on large rectangles: inpainting on crops
-    around the small holes (side by side on the thread pool) instead of the whole
-    rectangle. Returns its stats and HoleMap (for ``refill_changed``). ``check``: also
-    run fill_rect and assert equality (tests)."""
+    """holes.fill_rect, the same texels, faster on large rectangles: the classification
+    through index lists (``fill_mapped``) and inpainting on crops around the small holes
+    (side by side on the thread pool) instead of the whole rectangle. ``color`` must be
+    C-contiguous. Returns its stats and HoleMap (for ``refill_changed``). ``check``:
+    also run fill_rect and assert equality (tests)."""
     if check:
         ref = color.copy()
         ref_stats = fill_rect(ref, info, max_hole_texels, unseen_rgb, pad=pad)
-    stats, holes = fill_rect_mapped(color, info, max_hole_texels, unseen_rgb, pad=pad,
-                                    inpaint=_inpaint_crops)
+    inside = info[..., 2] > 127
+    seen = inside & (color[..., 3] > 0)
+    if not seen.any():
+        n_inside = int(np.count_nonzero(inside))
+        color[..., :3] = unseen_rgb
+        color[..., 3] = 0
+        stats, holes = FillStats(n_inside, 0, 0, n_inside), None
+    else:
+        holes = hole_map(inside, seen, max_hole_texels, pad)
+        fill_mapped(color, holes, unseen_rgb)
+        stats = FillStats(holes.n_inside, holes.n_seen, int(holes.small_idx.size),
+                          int(holes.large_idx.size))
     if check:
         np.testing.assert_array_equal(color, ref)
         assert stats == ref_stats, (stats, ref_stats)
@@ -301,7 +336,8 @@ def composite(old: RectState, scale: np.ndarray, window, color, info
 
 
 def _small_hole_clusters(fill_shape, cstats: np.ndarray, small: np.ndarray):
-    """Crops (slices) of the clusters of small holes, as ``_inpaint_crops`` makes them."""
+    """Crops (slices) of the clusters of small holes: holes closer than the inpainting's
+    reach share one, each with that reach as margin (disjoint)."""
     h, w = fill_shape
     r = _INPAINT_REACH
     ids = np.flatnonzero(small)
@@ -343,7 +379,7 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     Exact everywhere a full fill is: the nearest-seen colour of every texel outside the
     triangles and the hole classification (by area) are the whole rectangle's (the old
     HoleMap's when no texel's seen state changed, else classified again); a cluster of
-    small holes (``_inpaint_crops``' crops: holes closer than the inpainting's reach
+    small holes (``_small_hole_clusters``' crops: holes closer than the inpainting's reach
     share one, with that reach as margin) is inpainted again when anything its
     inpainting reads changed: the colour of a known texel within ``_INPAINT_DEPENDS``
     texels of its holes (seen or outside the triangles: compared with the old filled
