@@ -151,3 +151,96 @@ def test_hole_labels_past_16_bits_fall_back_to_32():
     n, lab, st = hole_components(holes)
     assert n == 90_001 and lab.max() == 90_000
     assert (st[1:, 4] == 1).all()
+
+
+def _windows_changed(rng, color, info, n):
+    """A copy of the raw colour with ``n`` windows (x0, y0, x1, y1) of new colours, some
+    texels there newly seen or unseen."""
+    h, w = color.shape[:2]
+    new = color.copy()
+    windows = []
+    for _ in range(n):
+        x0, y0 = int(rng.integers(0, w - 8)), int(rng.integers(0, h - 8))
+        x1, y1 = min(w, x0 + int(rng.integers(4, 40))), min(h, y0 + int(rng.integers(4, 40)))
+        part = new[y0:y1, x0:x1]
+        inside = info[y0:y1, x0:x1, 2] > 127
+        seen = inside & (rng.random(inside.shape) > rng.choice([0.0, 0.05, 0.5, 0.97]))
+        if rng.random() < 0.5:
+            seen = inside & (part[..., 3] > 0)  # colours only
+        part[..., :3] = np.where(seen[..., None], rng.integers(0, 256, (*seen.shape, 3)), 0)
+        part[..., 3] = np.where(seen, 255, 0)
+        windows.append((x0, y0, x1, y1))
+    return new, windows
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_local_refill_equals_filling_the_whole_rectangle(seed):
+    """refill_changed with the kept HoleMap and the changed windows (colours and seen
+    texels changed there) gives what filling the whole new rectangle gives; with the
+    gains scaled, what the whole-rectangle refill gives (the same clusters of small
+    holes inpainted again, the others' old texels scaled)."""
+    from types import SimpleNamespace
+
+    from gltex.texturing import rect_update as ru
+
+    rng = np.random.default_rng(20 + seed)
+    color, info, _ = _page(rng, h=420, w=520)
+    inside = info[..., 2] > 127
+    color[..., 3] = np.where(inside & (color[..., 3] > 0), 255, 0)
+    max_hole, unseen = int(rng.choice([20, 150])), (255, 0, 255)
+    if not (color[..., 3] > 0).any():
+        pytest.skip("nothing seen")
+    pixels = color.copy()
+    stats, holes = ru.fill_rect_fast(pixels, info, max_hole, unseen, pad=PAD)
+    place = SimpleNamespace(page=0, x=0, y=0)
+    old = ru.make_state((), np.zeros((0, 3, 2)), [], None, [], np.ones((1, 3)), place,
+                        stats, color, info, pixels, 0, holes)
+    new, windows = _windows_changed(rng, color, info, int(rng.integers(1, 5)))
+    got = ru.refill_changed(old, np.ones(3), new, info, max_hole, unseen, PAD, windows)
+    assert got is not None
+    expected = new.copy()
+    assert fill_rect(expected, info, max_hole, unseen, pad=PAD) == got[1]
+    np.testing.assert_array_equal(got[0], expected)
+    # gains scaled: the new raw output is the old one scaled outside the windows
+    scale = np.array([1.07, 0.93, 1.0])
+    new_scaled = ru.scaled(color, scale)
+    for x0, y0, x1, y1 in windows:
+        new_scaled[y0:y1, x0:x1] = new[y0:y1, x0:x1]
+    old = ru.make_state((), np.zeros((0, 3, 2)), [], None, [], np.ones((1, 3)), place,
+                        stats, color, info, pixels, 0, holes)
+    local = ru.refill_changed(old, scale, new_scaled, info, max_hole, unseen, PAD, windows)
+    everywhere = ru.refill_changed(old, scale, new_scaled, info, max_hole, unseen, PAD, None)
+    assert local is not None and everywhere is not None
+    np.testing.assert_array_equal(local[0], everywhere[0])
+    assert local[1] == everywhere[1]
+
+
+def test_local_refill_follows_texels_whose_nearest_seen_texel_moved_out_of_the_window():
+    """A window at the triangles' edge turns unseen: the texels beyond the edge, outside
+    the window, take their colour from seen texels outside the window now."""
+    from types import SimpleNamespace
+
+    from gltex.texturing import rect_update as ru
+
+    rng = np.random.default_rng(5)
+    h, w = 300, 300
+    info = np.zeros((h, w, 4), np.uint8)
+    info[2:h - 2, 2:280, 2] = 255
+    color = np.zeros((h, w, 4), np.uint8)
+    color[..., :3] = rng.integers(0, 256, (h, w, 3))
+    color[2:h - 2, 2:280, 3] = 255
+    max_hole, unseen = 100, (255, 0, 255)
+    pixels = color.copy()
+    stats, holes = ru.fill_rect_fast(pixels, info, max_hole, unseen, pad=PAD)
+    old = ru.make_state((), np.zeros((0, 3, 2)), [], None, [], np.ones((1, 3)),
+                        SimpleNamespace(page=0, x=0, y=0), stats, color, info, pixels, 0,
+                        holes)
+    new = color.copy()
+    new[100:120, 270:280] = 0  # unseen: a large hole (200 texels) at the edge
+    got = ru.refill_changed(old, np.ones(3), new, info, max_hole, unseen, PAD,
+                            [(270, 100, 280, 120)])
+    assert got is not None and got[2].researched is not None  # updated locally
+    expected = new.copy()
+    assert fill_rect(expected, info, max_hole, unseen, pad=PAD) == got[1]
+    np.testing.assert_array_equal(got[0], expected)
+    assert (got[0][100:120, 280:] != pixels[100:120, 280:]).any()  # they did change

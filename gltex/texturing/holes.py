@@ -76,7 +76,10 @@ class HoleMap:
     small_idx, large_idx, band_idx: flat indices of those kinds. cstats / small: the
     holes' connected components (cv2 stats) and which are small. crops: slices of the
     clusters of small holes, set by whoever inpaints on crops (None: not yet).
-    n_inside, n_seen: texels inside the triangles and seen.
+    n_inside, n_seen: texels inside the triangles and seen. researched: in a map that
+    ``update_hole_map`` made, the flat indices of the texels whose nearest seen texel it
+    searched again (any other texel's is the old map's, or the texel's seen state
+    flipped).
     """
 
     kind: np.ndarray
@@ -93,6 +96,7 @@ class HoleMap:
     n_seen: int
     near_dist: np.ndarray | None = None
     crops: list | None = None
+    researched: np.ndarray | None = None  # update_hole_map: texels searched again
 
     @property
     def nbytes(self) -> int:
@@ -297,7 +301,7 @@ def update_hole_map(old: HoleMap, seen: np.ndarray, changed: np.ndarray
     n_seen = old.n_seen + int(now_seen.sum()) - int((~now_seen).sum())
     return HoleMap(kind, near_idx, near_src, _index(kind == SMALL), _index(kind == LARGE),
                    old.band_idx, stats, np.ones(len(stats), bool), old.max_hole, old.pad,
-                   old.n_inside, n_seen, near_dist)
+                   old.n_inside, n_seen, near_dist, researched=redo)
 
 
 def _components_near(inside, seen, touch, max_hole: int, limit: float):

@@ -404,6 +404,7 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
         ys, xs = np.nonzero((inside & (raw_color[y0:y1, x0:x1, 3] > 0)) != (k == SEEN))
         if ys.size:
             changed.append((ys + y0) * w + (xs + x0))
+    whole = False
     if changed:
         inside = old_map.inside()
         seen = inside & (raw_color[..., 3] > 0)
@@ -412,8 +413,53 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
         new_map = update_hole_map(old_map, seen, np.unique(np.concatenate(changed)))
         if new_map is None:  # the change reaches far: classify the whole rectangle
             new_map = hole_map(inside, seen, max_hole, pad, band=old_kind == BAND)
+            whole = True
     else:
         new_map = old_map
+    if new_map.crops is None:
+        new_map.crops = _small_hole_clusters((h, w), new_map.cstats, new_map.small)
+    if whole or windows is None:
+        pixels = _refill_everywhere(old, old_map, new_map, scale, raw_color, unseen_rgb)
+    else:
+        pixels = _refill_local(old, old_map, new_map, scale, raw_color, unseen_rgb, windows)
+    stats = FillStats(new_map.n_inside, new_map.n_seen, int(new_map.small_idx.size),
+                      int(new_map.large_idx.size))
+    return pixels, stats, new_map
+
+
+def _cluster_changed(old: RectState, old_map: HoleMap, kind: np.ndarray, sl, near_c,
+                     scale: np.ndarray) -> bool:
+    """Whether inpainting the cluster of small holes in crop ``sl`` reads anything other
+    than it did: which texels are small holes, or the colour of a known texel near them
+    (``near_c``: the crop's nearest-filled texels, uint32; the old ones are the old
+    filled texels scaled, except in large holes, marked unseen, where they are the old
+    nearest seen colours, scaled)."""
+    w = kind.shape[1]
+    fill_c = kind[sl] == SMALL
+    if not np.array_equal(fill_c, old_map.kind[sl] == SMALL):
+        return True
+    reach = np.ones((2 * _INPAINT_DEPENDS + 1,) * 2, np.uint8)
+    known = (cv2.dilate(fill_c.view(np.uint8), reach) > 0) & ~fill_c
+    scaling = not np.all(scale == 1.0)
+    lut = scale_lut(scale)
+    old_c = cv2.LUT(np.ascontiguousarray(old.pixels[sl]), lut) if scaling else old.pixels[sl]
+    old32 = texels32(np.ascontiguousarray(old_c)).copy()
+    ys, xs = np.nonzero(known & (old_map.kind[sl] == LARGE))
+    if ys.size:
+        flat_idx = (ys + sl[0].start) * w + (xs + sl[1].start)
+        src = old_map.near_src[np.searchsorted(old_map.near_idx, flat_idx)]
+        old_raw = texels32(np.ascontiguousarray(old.raw_color)).reshape(-1)
+        near_old = np.ascontiguousarray(old_raw[src]).view(np.uint8).reshape(1, -1, 4)
+        if scaling:
+            near_old = cv2.LUT(near_old, lut)
+        old32[ys, xs] = np.ascontiguousarray(near_old).view(np.uint32).reshape(-1)
+    return bool(np.any(((near_c ^ old32) & RGB_MASK).astype(bool) & known))
+
+
+def _refill_everywhere(old, old_map, new_map, scale, raw_color, unseen_rgb) -> np.ndarray:
+    """refill_changed's texels computed over the whole rectangle (nearest-filled copy of
+    the rectangle, every cluster of small holes checked)."""
+    h, w = raw_color.shape[:2]
     kind = new_map.kind
     # nearest-filled texels (whole texels, as holes.fill_rect fills before inpainting)
     flat = texels32(np.ascontiguousarray(raw_color)).reshape(-1)
@@ -426,42 +472,82 @@ def refill_changed(old: RectState, scale: np.ndarray, raw_color: np.ndarray,
     out[new_map.small_idx] = _scaled_texels(old.pixels, scale, new_map.small_idx) | ALPHA_MASK
     out[new_map.band_idx] |= ALPHA_MASK
     out[new_map.large_idx] = rgb32(unseen_rgb)  # alpha 0
-    if new_map.crops is None:
-        new_map.crops = _small_hole_clusters((h, w), new_map.cstats, new_map.small)
     near2 = near.reshape(h, w)
-    scaling = not np.all(scale == 1.0)
-    lut = scale_lut(scale)[0]
-    redo = []
-    reach = np.ones((2 * _INPAINT_DEPENDS + 1,) * 2, np.uint8)
-    old_raw = texels32(np.ascontiguousarray(old.raw_color)).reshape(-1)
-    for sl in new_map.crops:
-        fill_c = kind[sl] == SMALL
-        if not np.array_equal(fill_c, old_kind[sl] == SMALL):
-            redo.append(sl)
-            continue
-        # what inpainting reads: the nearest-filled colours of the known texels near the
-        # holes; the old ones are the old filled texels (scaled), except in large holes,
-        # marked unseen, where they are the old nearest seen colours
-        known = (cv2.dilate(fill_c.astype(np.uint8), reach) > 0) & ~fill_c
-        old_c = cv2.LUT(np.ascontiguousarray(old.pixels[sl]), lut[None]) if scaling \
-            else old.pixels[sl]
-        old32 = texels32(np.ascontiguousarray(old_c)).copy()
-        ys, xs = np.nonzero(known & (old_kind[sl] == LARGE))
-        if ys.size:
-            flat_idx = (ys + sl[0].start) * w + (xs + sl[1].start)
-            src = old_map.near_src[np.searchsorted(old_map.near_idx, flat_idx)]
-            near_old = old_raw[src].view(np.uint8).reshape(-1, 4)
-            if scaling:
-                near_old = cv2.LUT(np.ascontiguousarray(near_old[None]), lut[None])[0]
-            old32[ys, xs] = np.ascontiguousarray(near_old).view(np.uint32).reshape(-1)
-        if np.any(((near2[sl] ^ old32) & RGB_MASK).astype(bool) & known):
-            redo.append(sl)
+    redo = [sl for sl in new_map.crops
+            if _cluster_changed(old, old_map, kind, sl, near2[sl], scale)]
     pixels = out.view(np.uint8).reshape(h, w, 4)
     if redo:
-        _inpaint_slices(near4, kind == SMALL, redo, pixels)
-    stats = FillStats(new_map.n_inside, new_map.n_seen, int(new_map.small_idx.size),
-                      int(new_map.large_idx.size))
-    return pixels, stats, new_map
+        _inpaint_slices(near4, kind, redo, pixels)
+    return pixels
+
+
+def _nearest_crop(raw32: np.ndarray, hm: HoleMap, sl) -> np.ndarray:
+    """(crop h, crop w) uint32: the nearest-filled texels (``HoleMap.nearest_filled``) of
+    the crop ``sl`` only, from the flat raw texels ``raw32``."""
+    h, w = hm.kind.shape
+    y0, y1, x0, x1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
+    crop = raw32.reshape(h, w)[sl].copy()
+    a, b = np.searchsorted(hm.near_idx, [y0 * w, y1 * w])
+    idx = hm.near_idx[a:b].astype(np.int64)
+    ys, xs = np.divmod(idx, w)
+    sel = (xs >= x0) & (xs < x1)
+    crop[ys[sel] - y0, xs[sel] - x0] = raw32[hm.near_src[a:b][sel]]
+    return crop
+
+
+def _refill_local(old, old_map, new_map, scale, raw_color, unseen_rgb, windows
+                  ) -> np.ndarray:
+    """refill_changed's texels with work in proportion to the change: the old filled
+    texels (RGB scaled, marked ones kept) with those recomputed whose inputs may differ:
+    the texels of the windows, those whose nearest seen texel lies in a window or was
+    searched again, those whose kind changed; and the clusters of small holes among
+    them inpainted again when what they read changed (``_cluster_changed``)."""
+    h, w = raw_color.shape[:2]
+    kind = new_map.kind
+    raw32 = texels32(np.ascontiguousarray(raw_color)).reshape(-1)
+    pixels = scaled(old.pixels, scale, old_map.large_idx)
+    if pixels is old.pixels:
+        pixels = old.pixels.copy()
+    out = texels32(pixels).reshape(-1)
+    touched = np.zeros((h, w), bool)
+    sy, sx = np.divmod(new_map.near_src, w)
+    for x0, y0, x1, y1 in windows:
+        touched[y0:y1, x0:x1] = True
+        hit = (sy >= y0) & (sy < y1) & (sx >= x0) & (sx < x1)
+        touched.reshape(-1)[new_map.near_idx[hit]] = True
+    if new_map is not old_map:
+        touched |= kind != old_map.kind
+        if new_map.researched is not None:
+            touched.reshape(-1)[new_map.researched] = True
+    idx = np.flatnonzero(touched)
+    k = kind.reshape(-1)[idx]
+    vals = raw32[idx]
+    unseen = k != SEEN
+    q = idx[unseen]
+    src = new_map.near_src[np.searchsorted(new_map.near_idx, q)]
+    vals[unseen] = (raw32[src] & RGB_MASK) | (vals[unseen] & ALPHA_MASK)
+    vals[(k == BAND)] |= ALPHA_MASK
+    small = k == SMALL
+    vals[small] = out[idx[small]] | ALPHA_MASK  # inpainted again below where changed
+    vals[k == LARGE] = rgb32(unseen_rgb)  # alpha 0
+    out[idx] = vals
+    redo = []
+    for sl in new_map.crops:
+        if not touched[sl].any():
+            continue  # nothing it reads changed
+        near_c = _nearest_crop(raw32, new_map, sl)
+        if _cluster_changed(old, old_map, kind, sl, near_c, scale):
+            redo.append((sl, near_c))
+
+    def inpaint(job):
+        sl, near_c = job
+        m = kind[sl] == SMALL
+        rgb = near_c.view(np.uint8).reshape(*near_c.shape, 4)[..., :3]
+        return sl, m, cv2.inpaint(np.ascontiguousarray(rgb), m.view(np.uint8),
+                                  INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    for sl, m, rgb in list(thread_pool().map(inpaint, redo)):
+        pixels[sl][m, :3] = rgb[m]
+    return pixels
 
 
 def _map_of(raw_color: np.ndarray, raw_info: np.ndarray, max_hole: int, pad: int
