@@ -123,7 +123,7 @@ def test_hole_map_equals_a_plain_classification(seed):
     from gltex.texturing.holes import hole_map
 
     rng = np.random.default_rng(10 + seed)
-    color, info, rects = _page(rng, h=300, w=300)
+    color, info, _ = _page(rng, h=300, w=300)
     inside, seen = info[..., 2] > 127, (info[..., 2] > 127) & (color[..., 3] > 0)
     for max_hole in (3, 40, 10 ** 6):
         kind, fill, large, band, st, small = _plain_hole_map(inside, seen, max_hole, PAD)
