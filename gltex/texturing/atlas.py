@@ -67,12 +67,17 @@ class Chart:
 def pair_pixel_areas(cameras: list[Camera], vertices: np.ndarray, faces: np.ndarray,
                      face: np.ndarray, img: np.ndarray) -> np.ndarray:
     """Unsigned pixel area of triangle face[k] projected into photo img[k] (unclipped,
-    ignoring occlusion), for the given (face, photo) pairs."""
+    ignoring occlusion, through the distortion at the corners), for the given (face,
+    photo) pairs. Each photo projects every vertex once (a mesh has about half as many
+    vertices as triangles, and each triangle is in most photos' pairs)."""
     out = np.zeros(len(face))
     for i, cam in enumerate(cameras):
         sel = np.nonzero(img == i)[0]
-        if sel.size:
-            out[sel] = np.abs(projected_areas(cam, vertices[faces[face[sel]]])[0])
+        if not sel.size:
+            continue
+        px = cam.project(vertices)[0][faces[face[sel]]]  # (k, 3, 2) corner pixels
+        e1, e2 = px[:, 1] - px[:, 0], px[:, 2] - px[:, 0]
+        out[sel] = np.abs(0.5 * (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]))
     return out
 
 

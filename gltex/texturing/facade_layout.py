@@ -68,7 +68,7 @@ def facade_photo_gsd(vis: Visibility, cameras: list[Camera], vertices: np.ndarra
     """
     counts = vis.pixel_counts.tocoo()
     img, face, n = counts.row, counts.col, counts.data.astype(np.float64)
-    centroids = vertices[faces[face]].mean(axis=1)
+    centroids = vertices[faces].mean(axis=1)[face]  # per triangle once, then per pair
     R = np.stack([c.pose.R[2] for c in cameras])  # third rows: camera z axis
     t = np.array([c.pose.t[2] for c in cameras])
     z = np.einsum("ij,ij->i", centroids, R[img]) + t[img]
