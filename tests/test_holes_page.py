@@ -13,7 +13,7 @@ from gltex.texturing.holes import fill_page, fill_rect
 PAD = 2
 
 
-def _page(rng, h=420, w=640, *, in_padding=False, binary_alpha=True):
+def _page(rng, h=420, w=640, *, in_padding=False, outside=False, binary_alpha=True):
     """A page of disjoint rectangles in shelves (touching side by side and row on row,
     some gaps), each with triangles (an ellipse, or the whole inner area) at least PAD
     texels from its border, unseen specks, discs and sometimes a large unseen area;
@@ -61,6 +61,8 @@ def _page(rng, h=420, w=640, *, in_padding=False, binary_alpha=True):
         x, y, rw, rh = rects[len(rects) // 2]
         info[y, x + rw // 2, 2] = 255
         color[y, x + rw // 2, 3] = 255
+    if outside:  # a triangle texel in no rectangle (the page's last rows hold none)
+        info[h - 1, w // 2, 2] = 255
     return color, info, np.array(rects, np.int64)
 
 
@@ -87,9 +89,12 @@ def test_page_fill_equals_filling_each_rectangle(seed):
     assert any(s.seen == 0 for s in stats) and any(s.seen == s.inside > 0 for s in stats)
 
 
-def test_page_fill_with_triangles_in_the_padding_fills_rectangle_by_rectangle():
+@pytest.mark.parametrize("where", ["padding", "outside"])
+def test_page_fill_with_triangles_in_the_padding_or_outside_fills_rect_by_rect(where):
     rng = np.random.default_rng(7)
-    color, info, rects = _page(rng, in_padding=True)
+    color, info, rects = _page(rng, in_padding=where == "padding",
+                               outside=where == "outside")
+    assert where == "padding" or not any(y + rh == info.shape[0] for _, y, _, rh in rects)
     expected, exp_stats = _reference(color, info, rects, [50] * len(rects), (0, 255, 0))
     got = color.copy()
     assert fill_page(got, info, rects, 50, (0, 255, 0), pad=PAD) == exp_stats

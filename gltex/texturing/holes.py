@@ -1,5 +1,10 @@
 """Hole filling and edge padding of texture pages (seed 000, 3.5: small holes
-interpolated, large unseen areas kept marked)."""
+interpolated, large unseen areas kept marked).
+
+``fill_rect`` fills one rectangle (the reference); ``fill_page`` fills every rectangle of
+a page at once with the same texels (one-shot runs); ``hole_map`` / ``update_hole_map``
+keep how a rectangle was filled so that a re-texture refills only what changed
+(``gltex.texturing.rect_update``)."""
 
 from __future__ import annotations
 
@@ -421,7 +426,6 @@ def fill_rect_mapped(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
 
 # --- a whole page at once ------------------------------------------------------------
 
-_PAGE_THREAD_TEXELS = 65536  # rectangles from this size search nearest colours on the pool
 _INPAINT_MARGIN = 2 * (2 * INPAINT_RADIUS + 1)  # texels around the holes an inpainting
 # crop keeps (rect_update's cluster crops keep as much)
 
@@ -484,9 +488,10 @@ def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
     inside a triangle within ``pad`` texels of its rectangle's border (the layouts leave
     that padding), so the padding band and the holes of a rectangle do not reach
     another: they are classified over the page; the nearest seen texel is searched per
-    rectangle (a distance transform each, the large ones on the thread pool). max_holes:
-    one ``max_hole_texels`` for all or one per rectangle. Texels outside every rectangle
-    are left as they are. A page breaking the padding rule is filled rectangle by
+    rectangle (a distance transform each; the rectangles in two halves side by side on
+    the thread pool). max_holes: one ``max_hole_texels`` for all or one per rectangle.
+    Texels outside every rectangle are left as they are. A page breaking the padding
+    rule, or with triangle texels outside every rectangle, is filled rectangle by
     rectangle (``fill_rect``). Returns the rectangles' FillStats in order."""
     rects = np.asarray(rects, np.int64).reshape(-1, 4)
     max_holes = np.broadcast_to(np.asarray(max_holes, np.int64), (len(rects),))
@@ -497,7 +502,8 @@ def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
     n_inside = _rect_sums(ins_sum, x0, y0, x1, y1)
     inner = _rect_sums(ins_sum, np.minimum(x0 + pad, x1), np.minimum(y0 + pad, y1),
                        np.maximum(x1 - pad, x0), np.maximum(y1 - pad, y0))
-    if np.any(inner != n_inside):  # triangles in the padding: rectangle by rectangle
+    if np.any(inner != n_inside) or n_inside.sum() != cv2.countNonZero(inside.view(np.uint8)):
+        # triangles in the padding or outside the rectangles: rectangle by rectangle
         return [fill_rect(color[b:b + h, a:a + w], info[b:b + h, a:a + w], int(m),
                           unseen_rgb, pad) for (a, b, w, h), m in zip(rects, max_holes)]
     alpha = color[..., 3]
@@ -517,7 +523,7 @@ def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
     n_filled = np.zeros(len(rects), np.int64)
     unseen32 = rgb32(unseen_rgb)
 
-    def fill(ks) -> None:
+    def fill_rects(ks) -> None:
         """Nearest colours, then small holes inpainted and large ones marked, in the
         rectangles ``ks`` (their texels only)."""
         for k in ks:
@@ -538,8 +544,8 @@ def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
     work = np.flatnonzero((n_seen > 0) & (n_seen < size))
     cost = np.cumsum(size[work] + 64 * (n_inside[work] - n_seen[work]) + 2048)
     half = int(np.searchsorted(cost, cost[-1] / 2)) if len(work) else 0
-    future = thread_pool().submit(fill, work[:half])
-    fill(work[half:])
+    future = thread_pool().submit(fill_rects, work[:half])
+    fill_rects(work[half:])
     future.result()
     alpha[...] = final_alpha  # the same outside the rectangles
     for k in np.flatnonzero(n_seen == 0):  # nothing seen: the whole rectangle marked
