@@ -297,7 +297,9 @@ def gather_charts(label, pairs, rel, faces, normals, centroids, areas, seeds, *,
 
 
 def _grow(rel, faces, normals, centroids, areas, indptr, neighbours, seeds, cos_tol, dist_tol):
-    """Region growing (plain Python on lists: fast for this pointer-chasing loop). -> (m,) int64."""
+    """Region growing (plain Python on lists: fast for this pointer-chasing loop). -> (m,) int64.
+    ``dist_tol`` inf (charts): no distance test, and no plane kept for it."""
+    check_dist = bool(np.isfinite(dist_tol))
     X, Y, Z = (rel[:, k].tolist() for k in range(3))
     FA, FB, FC = (faces[:, k].tolist() for k in range(3))
     NX, NY, NZ = (normals[:, k].tolist() for k in range(3))
@@ -323,11 +325,12 @@ def _grow(rel, faces, normals, centroids, areas, indptr, neighbours, seeds, cos_
                 g = nb[k]
                 if label[g] != -1 or NX[g] * nx + NY[g] * ny + NZ[g] * nz < cos_tol:
                     continue
-                i, j, h = FA[g], FB[g], FC[g]
-                if (abs(nx * X[i] + ny * Y[i] + nz * Z[i] + d) > dist_tol
-                        or abs(nx * X[j] + ny * Y[j] + nz * Z[j] + d) > dist_tol
-                        or abs(nx * X[h] + ny * Y[h] + nz * Z[h] + d) > dist_tol):
-                    continue
+                if check_dist:
+                    i, j, h = FA[g], FB[g], FC[g]
+                    if (abs(nx * X[i] + ny * Y[i] + nz * Z[i] + d) > dist_tol
+                            or abs(nx * X[j] + ny * Y[j] + nz * Z[j] + d) > dist_tol
+                            or abs(nx * X[h] + ny * Y[h] + nz * Z[h] + d) > dist_tol):
+                        continue
                 label[g] = r
                 queue.append(g)
                 a = A[g]
