@@ -430,12 +430,6 @@ _INPAINT_MARGIN = 2 * (2 * INPAINT_RADIUS + 1)  # texels around the holes an inp
 # crop keeps (rect_update's cluster crops keep as much)
 
 
-def _rect_sums(integral: np.ndarray, x0, y0, x1, y1) -> np.ndarray:
-    """Sums over the boxes [y0, y1) x [x0, x1) (arrays) of cv2.integral's table."""
-    return (integral[y1, x1] - integral[y0, x1] - integral[y1, x0]
-            + integral[y0, x0]).astype(np.int64)
-
-
 def _nearest_into(color32, seen, not_seen, sl) -> None:
     """Every texel of the rectangle ``sl`` (slices) of the page ``color32`` (H, W) uint32
     takes the whole texel of its nearest seen texel of the same rectangle
@@ -477,9 +471,16 @@ def _inpaint_tight(filled: np.ndarray, fill: np.ndarray, reach: int) -> None:
     crop[m, :3] = rgb[m]
 
 
+def page_scratch(shape: tuple[int, int]) -> np.ndarray:
+    """Scratch memory for ``fill_page`` on pages of up to ``shape`` (H, W) texels: one
+    allocation reused page after page (a fresh page-sized array costs its page faults:
+    more than the work on it)."""
+    return np.empty((4, shape[0] * shape[1]), np.uint8)
+
+
 def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
-              unseen_rgb: tuple[int, int, int] = (255, 0, 255), pad: int = 2
-              ) -> list[FillStats]:
+              unseen_rgb: tuple[int, int, int] = (255, 0, 255), pad: int = 2, *,
+              scratch: np.ndarray | None = None) -> list[FillStats]:
     """``fill_rect`` of every rectangle of one page in place, the same texels, with the
     per-texel work done once over the page and only the searches per rectangle.
 
@@ -492,33 +493,39 @@ def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
     the thread pool). max_holes: one ``max_hole_texels`` for all or one per rectangle.
     Texels outside every rectangle are left as they are. A page breaking the padding
     rule, or with triangle texels outside every rectangle, is filled rectangle by
-    rectangle (``fill_rect``). Returns the rectangles' FillStats in order."""
+    rectangle (``fill_rect``). ``scratch``: ``page_scratch`` memory to reuse. Returns
+    the rectangles' FillStats in order."""
     rects = np.asarray(rects, np.int64).reshape(-1, 4)
     max_holes = np.broadcast_to(np.asarray(max_holes, np.int64), (len(rects),))
-    x0, y0 = rects[:, 0], rects[:, 1]
-    x1, y1 = x0 + rects[:, 2], y0 + rects[:, 3]
-    inside = info[..., 2] > 127
-    ins_sum = cv2.integral(inside.view(np.uint8), sdepth=cv2.CV_32S)
-    n_inside = _rect_sums(ins_sum, x0, y0, x1, y1)
-    inner = _rect_sums(ins_sum, np.minimum(x0 + pad, x1), np.minimum(y0 + pad, y1),
-                       np.maximum(x1 - pad, x0), np.maximum(y1 - pad, y0))
-    if np.any(inner != n_inside) or n_inside.sum() != cv2.countNonZero(inside.view(np.uint8)):
-        # triangles in the padding or outside the rectangles: rectangle by rectangle
-        return [fill_rect(color[b:b + h, a:a + w], info[b:b + h, a:a + w], int(m),
-                          unseen_rgb, pad) for (a, b, w, h), m in zip(rects, max_holes)]
+    h, w = color.shape[:2]
+    if scratch is None or scratch.shape[1] < h * w:
+        scratch = page_scratch((h, w))
+    inside8, seen8, not_seen, final_alpha = (scratch[i, :h * w].reshape(h, w)
+                                             for i in range(4))
+    inside, seen = inside8.view(bool), seen8.view(bool)
+    np.greater(info[..., 2], 127, out=inside)
     alpha = color[..., 3]
-    seen = inside & (alpha > 0)
-    n_seen = _rect_sums(cv2.integral(seen.view(np.uint8), sdepth=cv2.CV_32S),
-                        x0, y0, x1, y1)
-    not_seen = (~seen).view(np.uint8)
+    np.greater(alpha, 0, out=seen)
+    np.logical_and(seen, inside, out=seen)
+    slices = [(slice(b, b + rh), slice(a, a + rw)) for a, b, rw, rh in rects.tolist()]
+    inner = [(slice(b + pad, b + rh - pad), slice(a + pad, a + rw - pad))
+             for a, b, rw, rh in rects.tolist()]
+    count = cv2.countNonZero
+    n_inside = np.array([count(inside8[sl]) for sl in slices], np.int64)
+    n_inner = np.array([count(inside8[sl]) if sl[0].start < sl[0].stop
+                        and sl[1].start < sl[1].stop else 0 for sl in inner], np.int64)
+    if np.any(n_inner != n_inside) or n_inside.sum() != count(inside8):
+        # triangles in the padding or outside the rectangles: rectangle by rectangle
+        return [fill_rect(color[b:b + rh, a:a + rw], info[b:b + rh, a:a + rw], int(m),
+                          unseen_rgb, pad) for (a, b, rw, rh), m in zip(rects, max_holes)]
+    n_seen = np.array([count(seen8[sl]) for sl in slices], np.int64)
+    np.logical_not(seen, out=not_seen.view(bool))
     # the alpha: as it was, opaque in the padding band and the small holes (below)
-    inside8 = inside.view(np.uint8)
-    band = cv2.subtract(cv2.dilate(inside8, np.ones((3, 3), np.uint8), iterations=pad),
-                        inside8)
-    final_alpha = cv2.bitwise_or(np.ascontiguousarray(alpha), np.negative(band))  # 1 -> 255
+    cv2.dilate(inside8, np.ones((3, 3), np.uint8), dst=final_alpha, iterations=pad)
+    cv2.subtract(final_alpha, inside8, dst=final_alpha)
+    np.negative(final_alpha, out=final_alpha)  # 1 -> 255
+    np.bitwise_or(final_alpha, alpha, out=final_alpha)
     color32 = texels32(color)
-    slices = [(slice(b, d), slice(a, c)) for a, b, c, d in zip(
-        x0.tolist(), y0.tolist(), x1.tolist(), y1.tolist())]
     size = rects[:, 2] * rects[:, 3]
     n_filled = np.zeros(len(rects), np.int64)
     unseen32 = rgb32(unseen_rgb)

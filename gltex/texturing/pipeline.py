@@ -21,7 +21,7 @@ from gltex.progress import ProgressFn, silent
 from gltex.scene import Scene
 from gltex.texturing.colour import ColourObservations, sample_surface_points, solve_gains
 from gltex.texturing.facade_layout import PAD, layout_facades
-from gltex.texturing.holes import fill_page, fill_rect
+from gltex.texturing.holes import fill_page, fill_rect, page_scratch
 from gltex.texturing.layers import layers_for_budget
 from gltex.texturing.model import TexturedModel
 from gltex.texturing.resample import ResampleOptions
@@ -190,6 +190,8 @@ def fill_pages(colors: list, infos: list, placed: list, options: TextureOptions)
     texels); ``colors`` / ``infos`` the pages' arrays, filled in place. Returns the
     FillStats in the order of ``placed``."""
     stats = [None] * len(placed)
+    scratch = page_scratch(max((c.shape[:2] for c in colors), key=lambda s: s[0] * s[1],
+                               default=(0, 0)))
     for page, (color, info) in enumerate(zip(colors, infos)):
         ks = [k for k, p in enumerate(placed) if p.page == page]
         if not ks:
@@ -200,7 +202,7 @@ def fill_pages(colors: list, infos: list, placed: list, options: TextureOptions)
         max_hole = (np.full(len(ks), options.max_hole_texels) if options.max_hole_texels
                     else np.maximum(64, (0.005 * inner).astype(np.int64)))
         for k, s in zip(ks, fill_page(color, info, rects, max_hole, options.unseen_rgb,
-                                      pad=PAD)):
+                                      pad=PAD, scratch=scratch)):
             stats[k] = s
     return stats
 
