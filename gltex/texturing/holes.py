@@ -430,14 +430,22 @@ _INPAINT_MARGIN = 2 * (2 * INPAINT_RADIUS + 1)  # texels around the holes an inp
 # crop keeps (rect_update's cluster crops keep as much)
 
 
-def _nearest_into(color32, seen, not_seen, sl) -> None:
+def _nearest_into(color32, seen, not_seen, sl, buffers=None) -> None:
     """Every texel of the rectangle ``sl`` (slices) of the page ``color32`` (H, W) uint32
     takes the whole texel of its nearest seen texel of the same rectangle
     (``nearest_sources``' search: cv2's 3x3 L2 chamfer labels; seen texels keep their
-    own). The rectangle has a seen and an unseen texel."""
+    own). The rectangle has a seen and an unseen texel. ``buffers``: (float32, int32)
+    flat arrays of at least its size for the distance transform's outputs."""
     sources = color32[sl][seen[sl]]           # row-major: the label numbering
-    _, lab = cv2.distanceTransformWithLabels(not_seen[sl], cv2.DIST_L2, 3,
-                                             labelType=cv2.DIST_LABEL_PIXEL)
+    shape = (sl[0].stop - sl[0].start, sl[1].stop - sl[1].start)
+    if buffers is None:
+        _, lab = cv2.distanceTransformWithLabels(not_seen[sl], cv2.DIST_L2, 3,
+                                                 labelType=cv2.DIST_LABEL_PIXEL)
+    else:
+        n = shape[0] * shape[1]
+        dist, lab = buffers[0][:n].reshape(shape), buffers[1][:n].reshape(shape)
+        cv2.distanceTransformWithLabels(not_seen[sl], cv2.DIST_L2, 3, dst=dist, labels=lab,
+                                        labelType=cv2.DIST_LABEL_PIXEL)
     np.take(np.concatenate((sources[:1], sources)), lab, out=color32[sl], mode="clip")
 
 
@@ -533,9 +541,11 @@ def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
     def fill_rects(ks) -> None:
         """Nearest colours, then small holes inpainted and large ones marked, in the
         rectangles ``ks`` (their texels only)."""
+        largest = int(size[ks].max(initial=0))
+        buffers = (np.empty(largest, np.float32), np.empty(largest, np.int32))
         for k in ks:
             sl = slices[k]
-            _nearest_into(color32, seen, not_seen, sl)
+            _nearest_into(color32, seen, not_seen, sl, buffers)
             if n_inside[k] == n_seen[k]:
                 continue
             fill, large = _small_holes(inside[sl], seen[sl], int(n_inside[k] - n_seen[k]),
