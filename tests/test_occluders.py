@@ -95,6 +95,42 @@ def test_detected_mask_matches_the_tree(hard_sample):
     assert car > 20000 and car_found / car >= 0.7, (car, car_found)  # see the module doc
 
 
+def test_detections_placed_on_the_occluders(hard_sample, monkeypatch):
+    """The 3-D points the detection places its detected pixels at
+    (``gltex.zbuffer.occluder_points``) lie on the sample's ground-truth tree and car (the
+    generator's occluder geometry, distances to 300,000 points trimesh samples on its
+    surface, about 2 cm apart, by a scipy k-d tree), not on the
+    wall behind them: the marks every photo takes from them are where an occluder
+    stands."""
+    import trimesh
+    from scipy.spatial import cKDTree
+
+    import gltex.zbuffer.occluders as occ_mod
+
+    gl, smp = hard_sample
+    placed = []
+
+    def recording(*args, **kwargs):
+        pts, cols = occluder_points(*args, **kwargs)
+        placed.append(pts)
+        return pts, cols
+
+    from gltex.zbuffer.occluder_points import occluder_points
+
+    monkeypatch.setattr(occ_mod, "occluder_points", recording)
+    _detect(gl, smp)
+    pts = np.concatenate(placed) - smp.origin
+    occ = smp.occluder
+    tm = trimesh.Trimesh(occ.vertices_rel, occ.faces, process=False)
+    surface, _ = trimesh.sample.sample_surface(tm, 300000, seed=0)
+    dist, _ = cKDTree(surface).query(pts)
+    # measured: 5,573 points, median 0.10 m, 95 % within 0.5 m (the wall is 1 m behind the
+    # car, 2.7 m behind the tree)
+    assert len(pts) > 4000, len(pts)
+    assert np.median(dist) < 0.13 and (dist < 0.5).mean() > 0.92, (
+        np.median(dist), (dist < 0.5).mean())
+
+
 def test_score_follows_the_consensus():
     """occlusion_score on hand-made warps: a target pixel that disagrees with two agreeing
     neighbours is occluded, one that agrees with them is not, one with no agreeing pair is

@@ -77,7 +77,9 @@ class DetectionSettings:
     ``detect_occluders``, ``gltex.zbuffer.occluder_points``): points_min_agree neighbours
     must show a detected pixel's colour at its depth, points_colour: a photo marks a point
     only where it shows the point's colour, points_confirm: a first-pass region the points
-    mark on less than this share of its pixels is dropped (a ghost)."""
+    mark on less than this share of its pixels is dropped (a ghost); points_radius > 0:
+    instead, first-pass pixels farther than this (reduced pixels) from a mark are dropped;
+    points_grow: reduced pixels each mark is grown by (0: precision up, recall down)."""
 
     neighbours: int = 5
     grid: int = 320
@@ -93,6 +95,8 @@ class DetectionSettings:
     points3d: bool = True
     points_min_agree: int = 3
     points_colour: bool = True
+    points_radius: int = 0
+    points_grow: int = 1
     points_confirm: float = 0.1
 
 
@@ -521,12 +525,16 @@ def _fill_holes(score: np.ndarray, max_fraction: float = 0.02) -> np.ndarray:
     return out
 
 
-def _confirmed(score: np.ndarray, marks: np.ndarray, share: float) -> np.ndarray:
+def _confirmed(score: np.ndarray, marks: np.ndarray, share: float, radius: int = 0
+               ) -> np.ndarray:
     """The score with the detected regions (hard, 8-connected) that the 3-D occluder
     points mark on less than ``share`` of their pixels set to 0: a region no photo's
     detections stand in front of the surface at is a wall point the neighbours see behind
     an occluder (a ghost), not one."""
     hard = score >= HARD_THRESHOLD
+    if radius > 0:
+        near = cv2.dilate(marks.astype(np.uint8), np.ones((2 * radius + 1,) * 2, np.uint8))
+        return np.where(hard & (near == 0), 0.0, score).astype(np.float32)
     if share <= 0 or not hard.any():
         return score
     n, lab = cv2.connectedComponents(hard.astype(np.uint8), connectivity=8)
@@ -653,11 +661,12 @@ def detect_occluders(gl: GLContext, cameras: Sequence[Camera], face_normals: np.
         allpts, allcols = np.concatenate(pts), np.concatenate(cols)
         out = []
         for i in range(n):
-            marks = splat_points(small_cams[i], depths[i], allpts,
+            marks = splat_points(small_cams[i], depths[i], allpts, settings.points_grow,
                                  colours=allcols if settings.points_colour else None,
                                  blurred=blurred[i], tol=settings.tol,
                                  lum_weight=settings.lum_weight)
-            sc = _confirmed(scores[i], marks, settings.points_confirm)
+            sc = _confirmed(scores[i], marks, settings.points_confirm,
+                            settings.points_radius)
             sc = np.maximum(sc, marks.astype(np.float32))
             if settings.grow_regions and i in aux:
                 sc = _grow_regions(sc, aux[i][0], aux[i][1], settings.tol)
