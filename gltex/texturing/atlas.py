@@ -37,7 +37,6 @@ from gltex.texturing.colour import ColourObservations
 from gltex.texturing.packing import pack_shelves
 from gltex.texturing.resample import PageLayout
 from gltex.zbuffer import Visibility
-from gltex.zbuffer.culling import projected_areas
 
 PAD = 2
 INFEASIBLE = 1e6
@@ -182,24 +181,23 @@ def _median_per_group(group: np.ndarray, values: np.ndarray, n_groups: int) -> n
     return out
 
 
-def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
-                    cycles: int = 3) -> tuple[np.ndarray, list[float]]:
-    """Minimise the Potts energy by alpha-expansion, at most ``cycles`` passes over the
-    labels, ending early after a pass that changes no label (a local minimum: later
-    passes would give the same); returns labels (n_faces,) (-1 where no photo is
-    feasible) and the energy after each accepted move (non-increasing)."""
-    import maxflow
+def cheapest_photos(costs: sp.csr_matrix) -> np.ndarray:
+    """(n_faces,) the photo of lowest stored data cost per triangle (ties: lower photo
+    index), -1 where none is stored: the labelling alpha-expansion starts from."""
+    return _cheapest(costs)[0]
 
-    n, n_labels = costs.shape
+
+def _cheapest(costs: sp.csr_matrix) -> tuple[np.ndarray, sp.csr_matrix, np.ndarray]:
+    """(cheapest_photos labels, canonical CSR copy of costs, row of each stored entry)."""
+    n = costs.shape[0]
     dense_ok = costs.getnnz(axis=1) > 0
-    # initial labels: the cheapest feasible photo
     labels = np.full(n, -1, np.int64)
-    if not dense_ok.any():
-        return labels, []
     c = costs.tocsr(copy=True)
     c.sum_duplicates()  # canonical: sorted column indices, one entry per (face, photo)
-    score = INFEASIBLE - c.data  # largest score = cheapest stored (feasible) entry
     row = np.repeat(np.arange(n), np.diff(c.indptr))
+    if not dense_ok.any():
+        return labels, c, row
+    score = INFEASIBLE - c.data  # largest score = cheapest stored (feasible) entry
     if c.nnz == costs.nnz and np.all(score > 0):
         # row-wise argmax of the sparse score (first maximum in column order, as
         # scipy's): the rows' maxima, then the first entry of each row that reaches it
@@ -211,6 +209,22 @@ def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
         s = costs.copy()
         s.data = INFEASIBLE - s.data
         labels[dense_ok] = np.asarray(s[dense_ok].argmax(axis=1)).ravel()
+    return labels, c, row
+
+
+def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
+                    cycles: int = 3) -> tuple[np.ndarray, list[float]]:
+    """Minimise the Potts energy by alpha-expansion, at most ``cycles`` passes over the
+    labels, ending early after a pass that changes no label (a local minimum: later
+    passes would give the same); returns labels (n_faces,) (-1 where no photo is
+    feasible) and the energy after each accepted move (non-increasing)."""
+    import maxflow
+
+    n, n_labels = costs.shape
+    labels, c, row = _cheapest(costs)
+    dense_ok = labels >= 0
+    if not dense_ok.any():
+        return labels, []
     # D(f, l) lookups by key f * n_labels + l (ascending in canonical CSR order)
     key = row * n_labels + c.indices
     by_photo = c.tocsc()
@@ -290,18 +304,15 @@ def alpha_expansion(costs: sp.csr_matrix, edges: np.ndarray, smoothness: float,
 
 def choose_photos(vis: Visibility, cameras: list[Camera], vertices: np.ndarray,
                   faces: np.ndarray, *, mesh: Mesh, gains: np.ndarray,
-                  centroid_obs: ColourObservations | None = None, smoothness: float = 1.0,
-                  deviation: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
-                  cycles: int = 3):
-    """The MRF choice of one photo per triangle: (labels (m,), energies, face edges).
-    ``deviation``: ``colour_deviation(centroid_obs, gains, ...)`` if already computed;
-    ``cycles``: alpha-expansion passes at most (``alpha_expansion``)."""
+                  centroid_obs: ColourObservations | None = None, smoothness: float = 1.0):
+    """Atlas mode's MRF choice of one photo per triangle: (labels (m,), energies, face
+    edges)."""
     if smoothness < 0:
         raise InputError(f"smoothness must be >= 0, got {smoothness}")
     costs = data_costs(vis, centroid_obs, gains, cameras=cameras, vertices=vertices,
-                       faces=faces, deviation=deviation)
+                       faces=faces)
     edges = face_adjacency(mesh)
-    labels, history = alpha_expansion(costs, edges, smoothness, cycles=cycles)
+    labels, history = alpha_expansion(costs, edges, smoothness)
     return labels, history, edges
 
 

@@ -15,17 +15,20 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from gltex.errors import InputError
-from gltex.options import TextureOptions
 from gltex.facades import FacadeSegmentation, facades_from_groups, segment_facades
+from gltex.options import TextureOptions
 from gltex.progress import ProgressFn, silent
 from gltex.scene import Scene
-from gltex.texturing.colour import ColourObservations, sample_surface_points, solve_gains
+from gltex.texturing.colour import (
+    ColourObservations,
+    sample_surface_points,
+    solve_gains,
+)
 from gltex.texturing.facade_layout import PAD, layout_facades
 from gltex.texturing.holes import fill_page, fill_rect, page_scratch
 from gltex.texturing.layers import layers_for_budget
 from gltex.texturing.model import TexturedModel
 from gltex.texturing.resample import ResampleOptions
-
 
 
 @dataclass
@@ -121,12 +124,13 @@ class LayoutPlan:
     extra: dict
 
 
-# alpha-expansion passes for façade mode's anchors (the photo each texel's robust blend is
-# checked against): Sceaux mesh.ply has converged after 2 (the same labels as 3),
-# mesh_refine.ply's energy is within 0.09 % of 3 passes' and its held-out 00003.jpg
-# 20.932 dB against 20.929 dB, for two thirds of the graph cuts (3 passes: 27 cuts of
-# 175k triangles, 6.5 s)
-ANCHOR_CYCLES = 2
+# Façade mode's anchors (the photo each texel's robust blend is checked against) are each
+# triangle's cheapest photo by the atlas data term, without the atlas MRF's smoothness:
+# held out, Sceaux mesh.ply 00003 19.83 dB (19.39 with 2 alpha-expansion passes), 00007
+# 19.74 (19.74); mesh_refine.ply 20.80 (20.93) and 20.86 (20.85); the default sample
+# 29.70 (29.61), and 30.60 (28.36) over the points the tree hides in one of their three
+# best photos: a smooth labelling spreads a photo that shows the tree over the wall
+# around it. The graph cuts took 2.6 s of mesh_refine's 175k triangles.
 
 
 def plan_layout(scene: Scene, seg: FacadeSegmentation, vis, gains: np.ndarray,
@@ -137,7 +141,12 @@ def plan_layout(scene: Scene, seg: FacadeSegmentation, vis, gains: np.ndarray,
     vertices, faces = mesh.vertices, mesh.faces
     extra = {}
     if options.mode == "facade":
-        from gltex.texturing.atlas import choose_photos, colour_deviation, suspect_photos
+        from gltex.texturing.atlas import (
+            cheapest_photos,
+            colour_deviation,
+            data_costs,
+            suspect_photos,
+        )
 
         # the photo-consistency deviations, shared by the suspects and the anchors' MRF
         deviation = (colour_deviation(centroid_obs, gains, len(faces))
@@ -146,10 +155,9 @@ def plan_layout(scene: Scene, seg: FacadeSegmentation, vis, gains: np.ndarray,
                                  deviation=deviation)
         anchor = None
         if options.robust:
-            anchor, _, _ = choose_photos(vis, cameras, vertices, faces, mesh=mesh, gains=gains,
-                                         centroid_obs=centroid_obs,
-                                         smoothness=options.smoothness, deviation=deviation,
-                                         cycles=ANCHOR_CYCLES)
+            anchor = cheapest_photos(data_costs(vis, centroid_obs, gains, cameras=cameras,
+                                                vertices=vertices, faces=faces,
+                                                deviation=deviation))
         layout, placed, uvs = layout_facades(seg, vis, cameras, vertices, faces,
                                              gsd=options.gsd, page_size=options.page_size,
                                              max_texels=options.max_texels, suspect=suspect,
