@@ -29,7 +29,7 @@ uniform int robust;                   // 0: plain weighted mean
 uniform int best_only;                // 1: no blending: the triangle's own photo (v_primary)
                                       // where it sees the texel, else the heaviest sample
 uniform sampler2DArray photos;        // RGBA8, row 0 = top; alpha = weight (occluders)
-uniform sampler2DArray depths;        // R32F metric depth, 0 = nothing
+uniform sampler2DArray depths;        // R16F metric depth, 0 = nothing
 
 noperspective in vec3 v_pos;
 flat in vec3 v_normal;

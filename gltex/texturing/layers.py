@@ -1,9 +1,12 @@
 """Photos and their depth buffers resident on the GPU as layers of two array textures.
 
 ``PhotoLayers`` holds up to ``capacity`` photos (RGBA8) and their metric depth buffers
-(R32F) as layers of one ``sampler2DArray`` each, sized to the largest photo. It evicts the
-least recently used layers when a pass needs photos that are not resident. Memory:
-``capacity * W * H * 8`` bytes of GPU memory; ``layers_for_budget`` picks the capacity.
+(R16F: half floats, 11 significant bits, a relative error of at most 2.4e-4, forty times
+below the resampling shader's 1 % shadow-test tolerance) as layers of one
+``sampler2DArray`` each, sized to the largest photo. It evicts the least recently used
+layers when a pass needs photos that are not resident. Memory: ``capacity * W * H *
+BYTES_PER_TEXEL`` bytes of GPU memory (host memory on llvmpipe); ``layers_for_budget``
+picks the capacity.
 """
 
 from __future__ import annotations
@@ -20,11 +23,13 @@ from gltex.errors import GltexError
 from gltex.gl.context import GLContext
 
 MAX_LAYERS = 32  # the candidate mask is a 32-bit uint per triangle
+BYTES_PER_TEXEL = 4 + 2  # RGBA8 photo + R16F depth
+HALF_MAX = float(np.finfo(np.float16).max)  # 65504 m
 
 
 def layers_for_budget(width: int, height: int, budget_bytes: int, n_photos: int) -> int:
-    """How many photo layers fit ``budget_bytes`` (RGBA8 + R32F per photo), at least 1."""
-    per_layer = width * height * 8
+    """How many photo layers fit ``budget_bytes`` (RGBA8 + R16F per photo), at least 1."""
+    per_layer = width * height * BYTES_PER_TEXEL
     return int(max(1, min(MAX_LAYERS, n_photos, budget_bytes // per_layer)))
 
 
@@ -50,7 +55,7 @@ class PhotoLayers:
         self.photos = ctx.texture_array(size, 4, dtype="f1")
         self.photos.filter = (moderngl.LINEAR, moderngl.LINEAR)
         self.photos.repeat_x = self.photos.repeat_y = False
-        self.depths = ctx.texture_array(size, 1, dtype="f4")
+        self.depths = ctx.texture_array(size, 1, dtype="f2")
         self.depths.filter = (moderngl.NEAREST, moderngl.NEAREST)
         self._load_photo = load_photo
         self._load_depth = load_depth
@@ -113,8 +118,11 @@ class PhotoLayers:
         else:  # alpha 255; cv2's SIMD copy, several times numpy's strided one
             rgba = cv2.cvtColor(np.ascontiguousarray(rgb, dtype=np.uint8), cv2.COLOR_RGB2RGBA)
         self.photos.write(rgba, viewport=(0, 0, layer, w, h, 1))
-        depth = np.ascontiguousarray(depth, dtype=np.float32)
-        self.depths.write(depth, viewport=(0, 0, layer, w, h, 1))
+        del rgba
+        # half floats: 0 (nothing) stays 0; depths beyond 65 km saturate (then hidden)
+        half = np.empty(np.shape(depth), np.float16)
+        np.minimum(np.asarray(depth, np.float32), HALF_MAX, out=half, casting="same_kind")
+        self.depths.write(half, viewport=(0, 0, layer, w, h, 1))
         self.uploads += 1
 
     def invalidate(self, photos) -> None:
@@ -124,8 +132,8 @@ class PhotoLayers:
             self._layer_of.pop(int(p), None)
 
     def nbytes(self) -> int:
-        """Memory of the two array textures (RGBA8 + R32F per layer), bytes."""
-        return self.capacity * self.width * self.height * 8
+        """Memory of the two array textures (RGBA8 + R16F per layer), bytes."""
+        return self.capacity * self.width * self.height * BYTES_PER_TEXEL
 
     def can_add(self, photos: set[int]) -> bool:
         """Whether ``photos`` can become resident without evicting what a batch uses."""
