@@ -31,6 +31,7 @@ from itertools import combinations
 
 import numpy as np
 
+from gltex.arrays import unique_values
 from gltex.errors import InputError
 from gltex.mesh import Mesh
 from gltex.up import Z_UP, check_up, horizontal_frame
@@ -149,7 +150,7 @@ def face_adjacency(mesh: Mesh, merge_tol: float = MERGE_TOL, vid=None) -> np.nda
         pairs.append(np.array(list(combinations(face[s:s + c], 2)), np.int64).reshape(-1, 2))
     p = np.sort(np.concatenate(pairs), axis=1)
     p = p[p[:, 0] != p[:, 1]]
-    code = np.unique(p[:, 0] * mesh.n_faces + p[:, 1])
+    code = unique_values(p[:, 0] * mesh.n_faces + p[:, 1])
     return np.stack([code // mesh.n_faces, code % mesh.n_faces], axis=1)
 
 

@@ -43,6 +43,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
 from gltex.adjustment.intersect import triangulate_tracks
+from gltex.arrays import unique_values
 from gltex.camera import Camera
 from gltex.errors import InputError
 from gltex.io.atomic import atomic_write_text
@@ -258,12 +259,12 @@ def build_tracks(n_features: list[int], pair_matches: dict[tuple[int, int], np.n
     r, c = np.concatenate(rows), np.concatenate(cols)
     graph = coo_matrix((np.ones(len(r)), (r, c)), shape=(total, total))
     _, comp = connected_components(graph, directed=False)
-    node = np.unique(np.concatenate([r, c]))  # keypoints in at least one match
+    node = unique_values(np.concatenate([r, c]))  # keypoints in at least one match
     image = np.searchsorted(offset, node, side="right") - 1
     comp = comp[node]
     # a track is kept when all its keypoints are in different photos (and >= 2 photos)
     size = np.bincount(comp)
-    key = np.unique(comp * (len(n_features) + 1) + image)
+    key = unique_values(comp * (len(n_features) + 1) + image)
     photos = np.bincount(key // (len(n_features) + 1), minlength=len(size))
     good = (photos == size) & (size >= 2)
     keep = good[comp]

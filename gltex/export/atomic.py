@@ -20,6 +20,7 @@ from typing import Iterator
 
 import numpy as np
 
+from gltex.arrays import unique_values
 from gltex.errors import InputError
 from gltex.export import png as _png
 from gltex.io.atomic import atomic_write_bytes, atomic_write_text  # noqa: F401 (re-export)
@@ -122,7 +123,7 @@ def safe_name(name: str) -> str:
 def used_textures(model) -> list[int]:
     """Indices of the textures at least one face uses, ascending (unused ones are not exported)."""
     ft = model.face_texture
-    return [int(k) for k in np.unique(ft[ft >= 0])]
+    return [int(k) for k in unique_values(ft[ft >= 0])]
 
 
 def group_faces(labels: np.ndarray) -> dict[int, np.ndarray]:

@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gltex.arrays import unique_values
 from gltex.camera import Camera, Intrinsics, Pose, rotation_from_quaternion
 from gltex.errors import InputError
 from gltex.io.atomic import atomic_write_bytes
@@ -437,7 +438,7 @@ def _points_text_fast(rows: list[tuple[int, str]]) -> dict[int, ColmapPoint3D] |
     except (ValueError, OverflowError):  # not a number, or not an integer where one is due
         return None
     xyz, err = head[:, 1:4], head[:, 7]
-    if (ids.min(initial=0) < 0 or len(np.unique(ids)) != len(ids)
+    if (ids.min(initial=0) < 0 or len(unique_values(ids)) != len(ids)
             or rgb.min(initial=0) < 0 or rgb.max(initial=0) > 255
             or not (np.isfinite(xyz).all() and np.isfinite(err).all())
             or flat.min(initial=0) < 0 or flat.max(initial=0) >= 2**31):

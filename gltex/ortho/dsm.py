@@ -23,6 +23,7 @@ import cv2
 import moderngl
 import numpy as np
 
+from gltex.arrays import unique_values
 from gltex.errors import InputError
 from gltex.ortho.plane import OrthoGrid
 
@@ -93,7 +94,7 @@ def dsm_from_mesh(gl, grid: OrthoGrid, vertices: np.ndarray, faces: np.ndarray,
         raise InputError(f"no triangles to build the DSM from (faces {faces.shape})")
     ids = np.arange(len(faces)) if face_ids is None else np.asarray(face_ids, np.int64)
     origin = vertices.mean(0).round() if origin is None else np.asarray(origin, np.float64)
-    used = np.unique(faces)
+    used = unique_values(faces)
     h_all = (vertices[used] - grid.point) @ grid.normal
     h_lo, h_hi = float(h_all.min()), float(h_all.max())
     pad = max(1e-3, 1e-3 * (h_hi - h_lo))

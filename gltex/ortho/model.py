@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gltex.arrays import unique_values
 from gltex.mesh import Mesh
 from gltex.ortho.plane import OrthoGrid
 from gltex.texturing.model import TexturedModel
@@ -34,7 +35,7 @@ def orthophoto_model(mesh: Mesh, grid: OrthoGrid, rgba: np.ndarray, faces: np.nd
                      ) -> TexturedModel:
     """TexturedModel of ``mesh`` with ``faces`` (k,) textured by ``rgba`` (rows, cols, 4)."""
     m = mesh.n_faces
-    faces = np.unique(np.asarray(faces, np.int64))
+    faces = unique_values(np.asarray(faces, np.int64))
     face_texture = np.full(m, -1, np.int32)
     face_texture[faces] = 0
     face_uvs = np.zeros((m, 3, 2))

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gltex.arrays import unique_values
 from gltex.export import write_sidecar
 from gltex.ortho.geotiff import check_crs, write_geotiff, write_png_with_world
 from gltex.ortho.orthophoto import STATUS_NO_DSM, STATUS_OK, STATUS_UNSEEN
@@ -53,7 +54,7 @@ def write_products(result, out_dir, *, mesh=None, crs: str | None = None,
         if result.facade_faces is not None:
             faces = result.facade_faces
         elif dsm.face is not None:
-            faces = np.unique(dsm.face[dsm.face >= 0])
+            faces = unique_values(dsm.face[dsm.face >= 0])
         if faces is not None and len(faces):
             model = orthophoto_model(mesh, grid, rgba, faces, origin=result.origin, crs=crs)
             paths["model"] = write_model(model, out / FILES["model"])

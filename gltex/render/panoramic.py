@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gltex.arrays import unique_values
 from gltex.errors import InputError
 from gltex.gl.context import GLContext
 from gltex.panoramic import PanoramicCamera
@@ -100,7 +101,7 @@ class PanoramicTexturedRenderer:
         tex = self.face_texture[f]
         col = np.empty((len(hit), 3), np.float32)
         col[tex < 0] = self.flat_color
-        for k in np.unique(tex[tex >= 0]):
+        for k in unique_values(tex[tex >= 0]):
             sel = tex == k
             img = self.textures[k]
             h, w = img.shape[:2]

@@ -46,6 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from gltex.arrays import unique_values
 from gltex.blas import single_threaded_blas
 from gltex.camera import Camera, Pose
 from gltex.errors import InputError
@@ -730,7 +731,7 @@ class ResidentScene:
         lay = plan.layout
         pages = sorted({p.page for p, _, _ in jobs})
         sub_page = {pg: k for k, pg in enumerate(pages)}
-        rows = np.unique(np.concatenate([r for _, _, r in jobs]))
+        rows = unique_values(np.concatenate([r for _, _, r in jobs]))
         regions: list[list] = [[] for _ in pages]
         where = []  # (sub page, index in its regions) per job
         for p, (x0, y0, x1, y1), _ in jobs:
