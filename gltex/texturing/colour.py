@@ -60,24 +60,26 @@ class ColourObservations:
             return
         ix, iy, ok = camera.pixel_indices(self.points, labels.shape, border=1)
         idx = np.nonzero(ok)[0]
-        idx = idx[labels[iy[idx], ix[idx]] == self.point_face[idx] + 1]
+        w = labels.shape[1]
+        at = iy[idx] * w + ix[idx]  # flat pixel indices: take() is many times faster than
+        seen = np.ravel(labels).take(at) == self.point_face[idx] + 1  # 2-D fancy indexing
+        idx, at = idx[seen], at[seen]
         if idx.size == 0:
             return
-        r, c = iy[idx], ix[idx]
         if sums is None:
+            rows = np.ascontiguousarray(image).reshape(-1, image.shape[2])
             acc = np.zeros((idx.size, 3), np.uint16)
-            for dy in (-1, 0, 1):
-                for dx in (-1, 0, 1):
-                    acc += image[r + dy, c + dx]
+            for off in (-w - 1, -w, -w + 1, -1, 0, 1, w - 1, w, w + 1):
+                acc += rows.take(at + off, axis=0)
         else:
-            acc = sums[r, c]
+            acc = sums.reshape(-1, 3).take(at, axis=0)
         self.photo.append(np.full(idx.size, photo_index, np.int64))
         self.point.append(idx)
         self.rgb.append(acc / 9.0)
 
 
 # observer points (all observers of a photo together) above which ``window_sums`` pays
-WINDOW_SUMS_MIN_POINTS = 60_000
+WINDOW_SUMS_MIN_POINTS = 100_000
 
 
 def window_sums(image: np.ndarray) -> np.ndarray:
