@@ -24,7 +24,6 @@ from gltex.gl.context import GLContext
 
 MAX_LAYERS = 32  # the candidate mask is a 32-bit uint per triangle
 BYTES_PER_TEXEL = 4 + 2  # RGBA8 photo + R16F depth
-HALF_MAX = float(np.finfo(np.float16).max)  # 65504 m
 
 
 def layers_for_budget(width: int, height: int, budget_bytes: int, n_photos: int) -> int:
@@ -119,9 +118,10 @@ class PhotoLayers:
             rgba = cv2.cvtColor(np.ascontiguousarray(rgb, dtype=np.uint8), cv2.COLOR_RGB2RGBA)
         self.photos.write(rgba, viewport=(0, 0, layer, w, h, 1))
         del rgba
-        # half floats: 0 (nothing) stays 0; depths beyond 65 km saturate (then hidden)
-        half = np.empty(np.shape(depth), np.float16)
-        np.minimum(np.asarray(depth, np.float32), HALF_MAX, out=half, casting="same_kind")
+        # half floats: 0 (nothing) stays 0; a depth beyond 65 km becomes inf, which hides
+        # nothing (the shadow test is z > d (1 + rel) + abs)
+        with np.errstate(over="ignore"):
+            half = np.asarray(depth, np.float32).astype(np.float16)
         self.depths.write(half, viewport=(0, 0, layer, w, h, 1))
         self.uploads += 1
 
