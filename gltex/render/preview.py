@@ -201,7 +201,8 @@ def _colouring(geom) -> tuple:
     uv = getattr(visual, "uv", None)
     if image is None or uv is None:
         return None, None, colour
-    texture = np.asarray(image.convert("RGBA" if "A" in image.mode else "RGB"))
+    mode = "RGBA" if "A" in image.mode else "RGB"
+    texture = np.asarray(image if image.mode == mode else image.convert(mode))
     return np.asarray(uv, np.float64), texture, colour
 
 
