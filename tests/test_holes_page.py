@@ -249,3 +249,30 @@ def test_local_refill_follows_texels_whose_nearest_seen_texel_moved_out_of_the_w
     assert fill_rect(expected, info, max_hole, unseen, pad=PAD) == got[1]
     np.testing.assert_array_equal(got[0], expected)
     assert (got[0][100:120, 280:] != pixels[100:120, 280:]).any()  # they did change
+
+
+def test_page_fill_of_a_rectangle_with_many_small_holes_inpaints_their_clusters():
+    """Over 20,000 small-hole texels in one rectangle: inpainted on crops around the
+    clusters of holes, side by side; the same texels as inpainting it whole."""
+    from gltex.texturing import holes as hl
+
+    rng = np.random.default_rng(8)
+    h = w = 930
+    info = np.zeros((h, w, 4), np.uint8)
+    info[PAD:h - PAD, PAD:w - PAD, 2] = 255
+    info[300:420, 100:200, 2] = 0  # outside the triangles
+    color = rng.integers(0, 256, (h, w, 4), dtype=np.uint8)
+    seen = info[..., 2] > 127
+    for y in range(20, h - 30, 36):  # 6 x 6 holes 30 texels apart: one cluster each
+        for x in range(20, w - 30, 36):
+            seen[y:y + 6, x:x + 6] = False
+    seen[600:660, 500:600] = False  # one large hole
+    color[..., 3] = np.where(seen, 255, 0)
+    inside = info[..., 2] > 127
+    fill, _, stats, small = hl._small_holes(inside, seen, int((inside & ~seen).sum()), 100)
+    assert len(hl._inpaint_crops(fill, stats, small, 14)) > 100
+    expected, exp_stats = _reference(color, info, [(0, 0, w, h)], [100], (255, 0, 255))
+    assert exp_stats[0].filled >= hl._CLUSTER_INPAINT_TEXELS and exp_stats[0].unseen > 0
+    got = color.copy()
+    assert fill_page(got, info, [(0, 0, w, h)], 100, (255, 0, 255), pad=PAD) == exp_stats
+    np.testing.assert_array_equal(got, expected)

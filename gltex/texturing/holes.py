@@ -450,33 +450,40 @@ def _nearest_into(color32, seen, not_seen, sl, buffers=None) -> None:
 
 
 def _small_holes(inside: np.ndarray, seen: np.ndarray, n_holes: int, max_hole: int):
-    """(small, large) bool masks of one rectangle's holes (8-connected unseen regions
-    inside the triangles), small: at most ``max_hole`` texels; all small without
-    labelling when the holes together are."""
+    """(small, large, stats, small_labels) of one rectangle's holes (8-connected unseen
+    regions inside the triangles): bool masks of the small (at most ``max_hole``
+    texels) and large ones (None: none) and the components' cv2 stats and which are
+    small (None when all the holes together are small: not labelled)."""
     holes = inside & ~seen
     if n_holes <= max_hole:
-        return holes, None
+        return holes, None, None, None
     n, lab, st = hole_components(holes)
     small = np.zeros(n, bool)
     small[1:] = st[1:, cv2.CC_STAT_AREA] <= max_hole
     fill = small[lab] & holes
-    return fill, holes & ~fill
+    return fill, holes & ~fill, st, small
 
 
-def _inpaint_tight(filled: np.ndarray, fill: np.ndarray, reach: int) -> None:
-    """cv2.inpaint (Telea, ``INPAINT_RADIUS``) of the RGB of the ``fill`` texels of
-    ``filled`` (h, w, 4) in place, run on the box of the ``fill`` texels grown by
-    ``reach`` texels: what inpainting the whole array gives (Telea reads only texels
-    within its radius of the holes and their gradients)."""
-    ys, xs = np.nonzero(fill)
+_CLUSTER_INPAINT_TEXELS = 20000  # small-hole texels from which a rectangle is inpainted
+# on crops around clusters of its holes (rect_update's) rather than one box around all
+
+
+def _inpaint_crops(fill: np.ndarray, stats, small, margin: int) -> list:
+    """Crops (slices of the rectangle) to inpaint its ``fill`` texels on: the clusters of
+    small holes (``rect_update._small_hole_clusters``: disjoint, each with the
+    inpainting's reach as margin) when the components are known and the holes many,
+    else the box of all of them grown by ``margin``: each gives what inpainting the
+    whole rectangle gives (Telea reads only texels within its radius of the holes and
+    their gradients)."""
     h, w = fill.shape
-    y0, y1 = max(0, int(ys.min()) - reach), min(h, int(ys.max()) + 1 + reach)
-    x0, x1 = max(0, int(xs.min()) - reach), min(w, int(xs.max()) + 1 + reach)
-    crop = filled[y0:y1, x0:x1]
-    m = fill[y0:y1, x0:x1]
-    rgb = cv2.inpaint(np.ascontiguousarray(crop[..., :3]), m.view(np.uint8),
-                      INPAINT_RADIUS, cv2.INPAINT_TELEA)
-    crop[m, :3] = rgb[m]
+    if stats is not None and int(np.count_nonzero(fill)) >= _CLUSTER_INPAINT_TEXELS:
+        from gltex.texturing.rect_update import _small_hole_clusters
+
+        return _small_hole_clusters((h, w), stats, small)
+    ys, xs = np.nonzero(fill)
+    y0, y1 = max(0, int(ys.min()) - margin), min(h, int(ys.max()) + 1 + margin)
+    x0, x1 = max(0, int(xs.min()) - margin), min(w, int(xs.max()) + 1 + margin)
+    return [np.s_[y0:y1, x0:x1]]
 
 
 def page_scratch(shape: tuple[int, int]) -> np.ndarray:
@@ -538,32 +545,44 @@ def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
     n_filled = np.zeros(len(rects), np.int64)
     unseen32 = rgb32(unseen_rgb)
 
-    def fill_rects(ks) -> None:
-        """Nearest colours, then small holes inpainted and large ones marked, in the
-        rectangles ``ks`` (their texels only)."""
+    def nearest_rects(ks) -> None:
+        """Nearest colours in the rectangles ``ks`` (their texels only)."""
         largest = int(size[ks].max(initial=0))
         buffers = (np.empty(largest, np.float32), np.empty(largest, np.int32))
         for k in ks:
-            sl = slices[k]
-            _nearest_into(color32, seen, not_seen, sl, buffers)
-            if n_inside[k] == n_seen[k]:
-                continue
-            fill, large = _small_holes(inside[sl], seen[sl], int(n_inside[k] - n_seen[k]),
-                                       int(max_holes[k]))
-            if fill.any():
-                _inpaint_tight(color[sl], fill, _INPAINT_MARGIN)
-                final_alpha[sl][fill] = 255
-                n_filled[k] = int(np.count_nonzero(fill))
-            if large is not None:
-                color32[sl][large] = unseen32  # alpha 0
+            _nearest_into(color32, seen, not_seen, slices[k], buffers)
 
-    # two halves by texels (a share for the holes' work), side by side
+    # two halves by texels, side by side
     work = np.flatnonzero((n_seen > 0) & (n_seen < size))
-    cost = np.cumsum(size[work] + 64 * (n_inside[work] - n_seen[work]) + 2048)
+    cost = np.cumsum(size[work] + 2048)
     half = int(np.searchsorted(cost, cost[-1] / 2)) if len(work) else 0
-    future = thread_pool().submit(fill_rects, work[:half])
-    fill_rects(work[half:])
+    future = thread_pool().submit(nearest_rects, work[:half])
+    nearest_rects(work[half:])
     future.result()
+    # the holes: small ones inpainted from the nearest-filled texels (crops side by side
+    # on the pool), then large ones marked
+    jobs, large_holes = [], []
+    for k in np.flatnonzero((n_seen > 0) & (n_inside > n_seen)):
+        sl = slices[k]
+        fill, large, stats, small = _small_holes(inside[sl], seen[sl],
+                                                 int(n_inside[k] - n_seen[k]),
+                                                 int(max_holes[k]))
+        if fill.any():
+            jobs += [(sl, crop, fill[crop])
+                     for crop in _inpaint_crops(fill, stats, small, _INPAINT_MARGIN)]
+            final_alpha[sl][fill] = 255
+            n_filled[k] = int(np.count_nonzero(fill))
+        if large is not None:
+            large_holes.append((sl, large))
+
+    def inpaint(job):
+        sl, crop, m = job
+        rgb = np.ascontiguousarray(color[sl][crop][..., :3])
+        return cv2.inpaint(rgb, m.view(np.uint8), INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    for (sl, crop, m), rgb in zip(jobs, list(thread_pool().map(inpaint, jobs))):
+        color[sl][crop][m, :3] = rgb[m]
+    for sl, large in large_holes:
+        color32[sl][large] = unseen32  # alpha 0
     alpha[...] = final_alpha  # the same outside the rectangles
     for k in np.flatnonzero(n_seen == 0):  # nothing seen: the whole rectangle marked
         color32[slices[k]] = unseen32
