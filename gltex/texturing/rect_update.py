@@ -13,7 +13,9 @@ filled texels. ``decide`` compares it with a new layout:
   from the others): only those triangles are resampled, in windows around clusters of
   them (``dirty_windows``), and hole filling is redone where it can change
   (``refill_changed``: what filling the whole rectangle gives, small holes whose
-  surroundings did not change keep their texels).
+  surroundings did not change keep their texels; the work in proportion to the change:
+  the kept HoleMap updated in crops around the texels whose seen state flipped, and only
+  the texels recomputed whose inputs may differ, ``_refill_local``).
 - "redo": anything else (size, triangles, texel coordinates): resampled whole.
 
 Texels are 8-bit: scaling rounds, so a rectangle is resampled whole after

@@ -20,10 +20,11 @@ its raw resampling output, its filled texels and what they were made from
    split into tiles), drawn at their own places in pages as large as the layout's (so
    they rasterise exactly as in a full run), and redoes hole filling where it
    can differ from the old one (``refill_changed``: exact nearest-colour and hole
-   classification over the rectangle, small-hole clusters inpainted again only where
-   their inputs changed); or resamples it whole when its size, triangles or texel
-   coordinates changed (filled by ``fill_rect_fast``, the same texels as
-   ``fill_rect``).
+   classification over the rectangle, updated from the kept HoleMap around what changed,
+   only the texels whose inputs changed recomputed and the small-hole clusters among
+   them inpainted again where their inputs changed); or resamples it whole when its
+   size, triangles or texel coordinates changed (filled by ``fill_rect_fast``, the same
+   texels as ``fill_rect``).
 
 With ``rebalance`` the result equals a full ``texture_scene`` run with the same poses up
 to the gain tolerance and 8-bit rounding of scaled texels; without, it differs from one by
