@@ -75,12 +75,51 @@ def write_oracle_masks(smp, train, folder: Path, grow: int = 1) -> Path:
 MIN_SPLIT_PIXELS = 200  # views with fewer pixels in a split region are left out of it
 
 
+def _clear_resolution(smp, train, cam, labels, depth) -> np.ndarray:
+    """(H, W) per held-out pixel: the resolution (px per metre across the surface, the
+    ranking of ``gltex.sample.evaluation._surface_masks``) of the best training photo that
+    sees its surface point clear of the occluders over that of the best one that sees it
+    at all (0 where none sees it clear; 1 where the best photo is clear)."""
+    hit = labels > 0
+    rows, cols = np.nonzero(hit)
+    pts = cam.unproject(np.stack([cols, rows], 1).astype(np.float64), depth[hit])
+    face = labels[hit].astype(np.int64)
+    normals = smp.mesh.face_normals[face - 1]
+    best_any, best_clear = np.zeros(len(pts)), np.zeros(len(pts))
+    for tcam, lab, occ in zip(smp.cameras, train.mesh_labels, train.tree):
+        ix, iy, ok = tcam.pixel_indices(pts, lab.shape)
+        vis = np.zeros(len(pts), bool)
+        vis[ok] = lab[iy[ok], ix[ok]] == face[ok]
+        hidden = np.zeros(len(pts), bool)
+        hidden[vis] = occ[iy[vis], ix[vis]]
+        to_cam = tcam.center - pts
+        cos = np.abs(np.einsum("ij,ij->i", to_cam, normals)) / np.maximum(
+            np.linalg.norm(to_cam, axis=1), 1e-9)
+        z = tcam.pose.transform(pts)[:, 2]
+        res = np.where(vis, tcam.intrinsics.fx / np.maximum(z, 1e-9) * cos, 0.0)
+        best_any = np.maximum(best_any, res)
+        best_clear = np.maximum(best_clear, np.where(hidden, 0.0, res))
+    out = np.zeros(labels.shape)
+    out[rows, cols] = best_clear / np.maximum(best_any, 1e-9)
+    return out
+
+
+# the regions Best3Split scores, in print order: (key, column title)
+SPLIT_COLUMNS = (("clear", "b3 clear"), ("none", "b3 none"), ("hires", "b3 >=.5"),
+                 ("lores", "b3 <.5"), ("b3wall", "b3 wall"), ("restwall", "restwall"),
+                 ("b3ground", "b3 grnd"), ("restground", "restgrnd"))
+
+
 class Best3Split:
-    """The held-out views' ground truth and their best3 pixels split by what the training
+    """The held-out views' ground truth with their best3 pixels split by what the training
     photos saw (computed once per sample): ``clear`` = best3 points that at least one
     training photo sees clear of the occluders (the bench's best3 region), ``none`` =
     best3 points that every training photo seeing the wall point there sees the occluder
-    instead (only hole filling or an occluded photo can paint them)."""
+    instead (only hole filling or an occluded photo can paint them); the clear ones split
+    by the resolution of their best clear photo against their best photo (``hires`` >=
+    0.5, ``lores`` < 0.5: painted from far or oblique photos only) and by surface
+    (``b3wall`` / ``b3ground``: face normal within 45 deg of vertical is ground), and the
+    bench's ``rest`` (seen clear, hidden in no photo) by surface likewise."""
 
     def __init__(self, gl, smp, train):
         from gltex.sample.evaluation import _surface_masks
@@ -88,28 +127,29 @@ class Best3Split:
         self.views = []
         for cam in smp.eval_cameras:
             gt = smp.render_gt(gl, cam, outputs=("rgb", "mask", "labels", "depth"))
-            seen, _, best3 = _surface_masks(smp, train, cam, gt.labels, gt.depth)
-            b3 = best3 & gt.mask & (gt.labels > 0)
-            self.views.append((cam, gt.rgb.astype(np.float32) / 255.0, b3 & seen,
-                               b3 & ~seen))
+            seen, occ, best3 = _surface_masks(smp, train, cam, gt.labels, gt.depth)
+            hit = gt.mask & (gt.labels > 0)
+            b3, rest = best3 & hit, seen & ~occ & hit
+            ratio = _clear_resolution(smp, train, cam, gt.labels, gt.depth)
+            nz = np.zeros(gt.labels.shape)
+            nz[gt.labels > 0] = smp.mesh.face_normals[gt.labels[gt.labels > 0] - 1, 2]
+            ground = np.abs(nz) > np.sqrt(0.5)
+            clear = b3 & seen
+            regions = {"clear": clear, "none": b3 & ~seen, "hires": clear & (ratio >= 0.5),
+                       "lores": clear & (ratio < 0.5), "b3wall": clear & ~ground,
+                       "restwall": rest & ~ground, "b3ground": clear & ground,
+                       "restground": rest & ground}
+            self.views.append((cam, gt.rgb.astype(np.float32) / 255.0, regions))
 
-    def counts(self) -> tuple[int, int]:
-        """(best3 pixels some photo sees clear, best3 pixels none does), all views."""
-        return (sum(int(v[2].sum()) for v in self.views),
-                sum(int(v[3].sum()) for v in self.views))
-
-    def share_none(self) -> float:
-        n = sum(int(v[3].sum()) for v in self.views)
-        return n / max(n + sum(int(v[2].sum()) for v in self.views), 1)
+    def count(self, key: str) -> int:
+        return sum(int(v[2][key].sum()) for v in self.views)
 
     def score(self, gl, model) -> dict:
-        """Pixel-weighted mean PSNR (after gain, per view) over ``clear`` and ``none``."""
-        vals: dict[str, list] = {"clear": [], "none": []}
-        for cam, ref, clear, none in self.views:
-            if not (clear.any() or none.any()):
-                continue
+        """Pixel-weighted mean PSNR (after gain, per view) over every region."""
+        vals: dict[str, list] = {k: [] for k, _ in SPLIT_COLUMNS}
+        for cam, ref, regions in self.views:
             pred = render_model(gl, model, cam, outputs=("rgb",)).rgb.astype(np.float32)
-            for key, m in (("clear", clear), ("none", none)):
+            for key, m in regions.items():
                 if m.sum() >= MIN_SPLIT_PIXELS:  # a gain per channel fits a few exactly
                     vals[key].append((psnr_after_gain(pred / 255.0, ref, m), int(m.sum())))
         return {k: float(np.average([a for a, _ in v], weights=[b for _, b in v]))
@@ -155,17 +195,20 @@ def bench_sample(root: Path, small: bool, occluders: str = "default",
           f"{100 * r0['best3_fraction']:.2f} %, in at least one photo: "
           f"{100 * r0['occluder_fraction']:.2f} %")
     if split is not None:
+        nb3 = split.count("clear") + split.count("none")
         print(f"best3 points of the held-out views that no training photo sees clear: "
-              f"{100 * split.share_none():.2f} % ({split.counts()[1]} of "
-              f"{sum(split.counts())} pixels; outside every region below but 'b3 none'); "
+              f"{100 * split.count('none') / max(nb3, 1):.2f} % ({split.count('none')} of "
+              f"{nb3} pixels; outside every region below but 'b3 none'); best3 points seen "
+              f"clear only at under half their best photo's resolution: "
+              f"{100 * split.count('lores') / max(split.count('clear'), 1):.1f} %; "
               f"/gt rows: oracle masks (ground-truth occluders grown by {oracle_grow} px)")
     print(f"\n{'mode':13} {'PSNR dB':>8} {'vs naive':>9} {'SSIM':>6} {'coverage':>9} "
           f"{'best3':>7} {'occluder':>9} {'rest':>7} {'best3-rest':>10} "
-          + (f"{'b3 clear':>8} {'b3 none':>8} " if split is not None else "")
+          + ("".join(f"{t:>8} " for _, t in SPLIT_COLUMNS) if split is not None else "")
           + f"{'time s':>7} {'cpu s':>6} {'detect s':>8}")
     base = rows["naive"]["psnr"] if "naive" in rows else float("nan")
     for name, r in rows.items():
-        extra = (f"{r.get('b3_clear', float('nan')):8.2f} {r.get('b3_none', float('nan')):8.2f} "
+        extra = ("".join(f"{r.get('b3_' + k, float('nan')):8.2f} " for k, _ in SPLIT_COLUMNS)
                  if split is not None else "")
         print(f"{name:13} {r['psnr']:8.2f} {r['psnr'] - base:+9.2f} {r['ssim']:6.3f} "
               f"{r['coverage']:9.4f} {r['psnr_best3']:7.2f} {r['psnr_occluder']:9.2f} "
