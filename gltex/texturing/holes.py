@@ -486,16 +486,18 @@ def _inpaint_crops(fill: np.ndarray, stats, small, margin: int) -> list:
     return [np.s_[y0:y1, x0:x1]]
 
 
-def page_scratch(shape: tuple[int, int]) -> np.ndarray:
-    """Scratch memory for ``fill_page`` on pages of up to ``shape`` (H, W) texels: one
-    allocation reused page after page (a fresh page-sized array costs its page faults:
-    more than the work on it)."""
-    return np.empty((4, shape[0] * shape[1]), np.uint8)
+def page_scratch(shape: tuple[int, int]) -> list[np.ndarray]:
+    """Scratch memory for ``fill_page`` on pages of up to ``shape`` (H, W) texels, reused
+    page after page: four (H * W,) uint8 arrays, separate so that each stays under
+    malloc's mmap threshold (32 MB) where it can: memory the process freed before is
+    reused, while a fresh mapping costs its page faults, more than the work on it
+    (150 ms for 64 MB here)."""
+    return [np.empty(shape[0] * shape[1], np.uint8) for _ in range(4)]
 
 
 def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
               unseen_rgb: tuple[int, int, int] = (255, 0, 255), pad: int = 2, *,
-              scratch: np.ndarray | None = None) -> list[FillStats]:
+              scratch: list | None = None) -> list[FillStats]:
     """``fill_rect`` of every rectangle of one page in place, the same texels, with the
     per-texel work done once over the page and only the searches per rectangle.
 
@@ -513,10 +515,9 @@ def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
     rects = np.asarray(rects, np.int64).reshape(-1, 4)
     max_holes = np.broadcast_to(np.asarray(max_holes, np.int64), (len(rects),))
     h, w = color.shape[:2]
-    if scratch is None or scratch.shape[1] < h * w:
+    if scratch is None or scratch[0].size < h * w:
         scratch = page_scratch((h, w))
-    inside8, seen8, not_seen, final_alpha = (scratch[i, :h * w].reshape(h, w)
-                                             for i in range(4))
+    inside8, seen8, not_seen, final_alpha = (a[:h * w].reshape(h, w) for a in scratch)
     inside, seen = inside8.view(bool), seen8.view(bool)
     np.greater(info[..., 2], 127, out=inside)
     alpha = color[..., 3]
