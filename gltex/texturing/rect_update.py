@@ -459,28 +459,41 @@ def _cluster_changed(old: RectState, old_map: HoleMap, kind: np.ndarray, sl, nea
 
 
 def _refill_everywhere(old, old_map, new_map, scale, raw_color, unseen_rgb) -> np.ndarray:
-    """refill_changed's texels computed over the whole rectangle (nearest-filled copy of
-    the rectangle, every cluster of small holes checked)."""
+    """refill_changed's texels computed over the whole rectangle (every texel from the
+    new HoleMap, every cluster of small holes checked), with one rectangle-sized array
+    (the result: fresh page-sized arrays cost their page faults)."""
     h, w = raw_color.shape[:2]
     kind = new_map.kind
-    # nearest-filled texels (whole texels, as holes.fill_rect fills before inpainting)
     flat = texels32(np.ascontiguousarray(raw_color)).reshape(-1)
-    near4 = new_map.nearest_filled(raw_color)
-    near = texels32(near4).reshape(-1)
     out = flat.copy()
-    out[new_map.near_idx] = (near[new_map.near_idx] & RGB_MASK) | (flat[new_map.near_idx]
-                                                                    & ALPHA_MASK)
+    q = new_map.near_idx
+    # nearest seen RGB, own alpha (as holes.fill_rect composes after inpainting)
+    out[q] = (flat[new_map.near_src] & RGB_MASK) | (flat[q] & ALPHA_MASK)
     # small holes: the old texels scaled, opaque (inpainted again below where changed)
     out[new_map.small_idx] = _scaled_texels(old.pixels, scale, new_map.small_idx) | ALPHA_MASK
     out[new_map.band_idx] |= ALPHA_MASK
     out[new_map.large_idx] = rgb32(unseen_rgb)  # alpha 0
-    near2 = near.reshape(h, w)
-    redo = [sl for sl in new_map.crops
-            if _cluster_changed(old, old_map, kind, sl, near2[sl], scale)]
     pixels = out.view(np.uint8).reshape(h, w, 4)
-    if redo:
-        _inpaint_slices(near4, kind, redo, pixels)
+    redo = []
+    for sl in new_map.crops:
+        near_c = _nearest_crop(flat, new_map, sl)
+        if _cluster_changed(old, old_map, kind, sl, near_c, scale):
+            redo.append((sl, near_c))
+    _inpaint_nearest_crops(pixels, kind, redo)
     return pixels
+
+
+def _inpaint_nearest_crops(pixels: np.ndarray, kind: np.ndarray, jobs: list) -> None:
+    """cv2.inpaint (Telea) of the SMALL texels of each (crop, nearest-filled texels of
+    the crop) job, side by side on the thread pool, written into ``pixels``' RGB."""
+    def inpaint(job):
+        sl, near_c = job
+        m = kind[sl] == SMALL
+        rgb = near_c.view(np.uint8).reshape(*near_c.shape, 4)[..., :3]
+        return sl, m, cv2.inpaint(np.ascontiguousarray(rgb), m.view(np.uint8),
+                                  INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    for sl, m, rgb in list(thread_pool().map(inpaint, jobs)):
+        pixels[sl][m, :3] = rgb[m]
 
 
 def _nearest_crop(raw32: np.ndarray, hm: HoleMap, sl) -> np.ndarray:
@@ -540,15 +553,7 @@ def _refill_local(old, old_map, new_map, scale, raw_color, unseen_rgb, windows
         near_c = _nearest_crop(raw32, new_map, sl)
         if _cluster_changed(old, old_map, kind, sl, near_c, scale):
             redo.append((sl, near_c))
-
-    def inpaint(job):
-        sl, near_c = job
-        m = kind[sl] == SMALL
-        rgb = near_c.view(np.uint8).reshape(*near_c.shape, 4)[..., :3]
-        return sl, m, cv2.inpaint(np.ascontiguousarray(rgb), m.view(np.uint8),
-                                  INPAINT_RADIUS, cv2.INPAINT_TELEA)
-    for sl, m, rgb in list(thread_pool().map(inpaint, redo)):
-        pixels[sl][m, :3] = rgb[m]
+    _inpaint_nearest_crops(pixels, kind, redo)
     return pixels
 
 
