@@ -11,8 +11,9 @@ is one flat paint standing 1 m before the wall, so the neighbours mostly see it 
 same wall points and photo-consistency finds its parallax edges and its window band;
 growing them over the contested pixels of their colour finds about half of it (recall
 0.53 on this sample, 0.24 without the growing), and placing the detections in 3-D and
-marking them in every photo (``gltex.zbuffer.occluder_points``) 0.74 (precision 0.94,
-tree recall 0.985; 0.961 / 0.920 without).
+marking them in every photo (``DetectionSettings.points3d``, off by default,
+``gltex.zbuffer.occluder_points``) 0.74 (precision 0.94, tree recall 0.985; 0.961 /
+0.920 without).
 """
 
 from __future__ import annotations
@@ -42,7 +43,10 @@ def hard_sample(tmp_path_factory):
     return gl, smp
 
 
-def _detect(gl, smp):
+POINTS3D = DetectionSettings(points3d=True)
+
+
+def _detect(gl, smp, settings=DetectionSettings()):
     photos = [smp.photo(i) for i in range(len(smp.cameras))]
     with LabelDepthRenderer(gl, smp.mesh.vertices, smp.mesh.faces, smp.origin) as rend:
         def buffers(camera):
@@ -51,7 +55,7 @@ def _detect(gl, smp):
         return detect_occluders(gl, smp.cameras, smp.mesh.face_normals,
                                 smp.mesh.triangles.mean(axis=1), smp.mesh.face_normals,
                                 lambda i: photos[i], buffers, origin=smp.origin,
-                                settings=DetectionSettings())
+                                settings=settings)
 
 
 def _car_pixels(gl, smp):
@@ -65,9 +69,17 @@ def _car_pixels(gl, smp):
                 for c in smp.cameras]
 
 
-def test_detected_mask_matches_the_tree(hard_sample):
+# (settings, precision, tree recall, car recall) as measured: 0.961 / 0.920 / 0.534 by
+# default, 0.942 / 0.985 / 0.737 with the detections placed in 3-D
+DETECTION_CASES = [(DetectionSettings(), 0.9, 0.9, 0.5), (POINTS3D, 0.92, 0.95, 0.7)]
+
+
+@pytest.mark.parametrize("settings,min_precision,min_recall,min_car", DETECTION_CASES,
+                         ids=["default", "points3d"])
+def test_detected_mask_matches_the_tree(hard_sample, settings, min_precision, min_recall,
+                                        min_car):
     gl, smp = hard_sample
-    masks = _detect(gl, smp)
+    masks = _detect(gl, smp, settings)
     truth = training_visibility(gl, smp)
     cars = _car_pixels(gl, smp)
     tp = fp = fn = car = car_found = 0
@@ -89,10 +101,10 @@ def test_detected_mask_matches_the_tree(hard_sample):
     # over the tree's pixels
     precision, recall = (tp + car_found) / max(tp + car_found + fp, 1), tp / max(tp + fn, 1)
     assert tp > 20000  # the tree is there to be found
-    assert precision >= 0.92, (precision, recall)
-    assert recall >= 0.95, (precision, recall)
+    assert precision >= min_precision, (precision, recall)
+    assert recall >= min_recall, (precision, recall)
     assert max(clean_photos_hit) < 0.002  # photos without occluders keep (nearly) everything
-    assert car > 20000 and car_found / car >= 0.7, (car, car_found)  # see the module doc
+    assert car > 20000 and car_found / car >= min_car, (car, car_found)  # the module doc
 
 
 def test_detections_placed_on_the_occluders(hard_sample, monkeypatch):
@@ -118,7 +130,7 @@ def test_detections_placed_on_the_occluders(hard_sample, monkeypatch):
     from gltex.zbuffer.occluder_points import occluder_points
 
     monkeypatch.setattr(occ_mod, "occluder_points", recording)
-    _detect(gl, smp)
+    _detect(gl, smp, POINTS3D)
     pts = np.concatenate(placed) - smp.origin
     occ = smp.occluder
     tm = trimesh.Trimesh(occ.vertices_rel, occ.faces, process=False)

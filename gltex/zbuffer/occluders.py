@@ -35,8 +35,11 @@ wall itself looks the same in all of them. So, for every photo (the *target*):
    surface and it shows their colour, then grows them as in 5: a car that a photo sees
    at its edge, or whose body only agrees, is found from the details other photos
    detected. A first-pass region that the points mark on under 10 % of its pixels is
-   dropped (a ghost: a wall point the neighbours see behind an occluder). On the hard
-   sample: car recall 0.53 -> 0.74, tree recall 0.92 -> 0.985, precision 0.96 -> 0.94.
+   dropped (a ghost: a wall point the neighbours see behind an occluder). Off by default
+   (``DetectionSettings.points3d``): on the small hard sample car recall 0.53 -> 0.74,
+   tree recall 0.92 -> 0.985, precision 0.96 -> 0.94, but on the real Sceaux photos it
+   marks 10-11 % of a held-out photo's silhouette (0-2 % without) and lowers the
+   leave-one-out PSNR (tools/bench_texture.py).
 
 The result is a soft occlusion per photo, float32 in [0, 1] on the reduced grid
 (``OcclusionMask``; ``full()`` bilinearly up to photo size). Consumers use
@@ -92,7 +95,7 @@ class DetectionSettings:
     lum_weight: float = 0.7
     affine_gain: bool = True
     grow_regions: bool = True
-    points3d: bool = True
+    points3d: bool = False
     points_min_agree: int = 3
     points_colour: bool = True
     points_radius: int = 0
