@@ -258,7 +258,7 @@ def bench_sceaux(holdouts: list[int], mesh_name: str) -> None:
           f"PSNR/SSIM inside the mesh silhouette of the held-out photo; clear: PSNR where "
           f"the held-out photo's own detection ({time.perf_counter() - t0:.1f} s for all) "
           f"sees no occluder")
-    print(f"{'held out':10} {'mode':10} {'PSNR dB':>8} {'SSIM':>6} {'clear':>6} "
+    print(f"{'held out':10} {'mode':12} {'PSNR dB':>8} {'SSIM':>6} {'clear':>6} "
           f"{'own occ':>8} {'time s':>7} {'cpu s':>6}")
     for k in holdouts:
         held = full.cameras[k]
@@ -273,7 +273,7 @@ def bench_sceaux(holdouts: list[int], mesh_name: str) -> None:
             out = render_model(gl, res.model, held, supersample=1)
             pred = out.rgb.astype(np.float32) / 255.0
             mask = out.mask
-            print(f"{held.name:10} {name:10} {psnr_after_gain(pred, photo, mask):8.2f} "
+            print(f"{held.name:10} {name:12} {psnr_after_gain(pred, photo, mask):8.2f} "
                   f"{ssim(pred, photo, mask):6.3f} "
                   f"{psnr_after_gain(pred, photo, mask & clear):6.2f} "
                   f"{(mask & ~clear).sum() / max(mask.sum(), 1):8.2%} {dt:7.1f} {cpu:6.1f}",
