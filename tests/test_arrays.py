@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from gltex.arrays import unique_values
+from gltex.arrays import order_by, unique_values
 
 
 @pytest.mark.parametrize("values", [
@@ -18,3 +18,15 @@ def test_unique_values_equals_np_unique(values):
     expected, got = np.unique(values), unique_values(values)
     assert got.dtype == expected.dtype
     np.testing.assert_array_equal(got, expected)
+
+
+def test_order_by_equals_lexsort():
+    rng = np.random.default_rng(7)
+    for n in (0, 1, 17, 5000):
+        major = rng.integers(-40, 40, n)
+        minor = rng.integers(-3000, 3000, n)
+        np.testing.assert_array_equal(order_by(major, minor), np.lexsort((minor, major)))
+    # keys whose combined value would overflow int64 go through lexsort
+    big = np.array([1 << 61, 0, 1 << 61, 5], np.int64)
+    minor = np.array([3, 1 << 40, 2, 0], np.int64)
+    np.testing.assert_array_equal(order_by(big, minor), np.lexsort((minor, big)))

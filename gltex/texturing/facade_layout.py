@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from gltex.arrays import order_by
 from gltex.camera import Camera
 from gltex.facades import FacadeSegmentation
 from gltex.texturing.packing import pack_shelves
@@ -140,7 +141,7 @@ def triangle_candidates(vis: Visibility, faces_of: np.ndarray, group_of: np.ndar
     sel = np.nonzero(keep)[0]
     # per triangle, most pixels first (ties: CSR order, as a stable sort), then the first
     # max_candidates of each
-    sel = sel[np.lexsort((-score[sel], row[sel]))]
+    sel = sel[order_by(row[sel], -np.asarray(score[sel], np.int64))]
     r = row[sel]
     first = np.searchsorted(r, r)  # index in sel of the triangle's first entry
     sel = sel[np.arange(len(sel)) - first < max_candidates]
@@ -160,13 +161,13 @@ def triangle_candidates(vis: Visibility, faces_of: np.ndarray, group_of: np.ndar
         has[rows[cols == kept_anchor[rows]]] = True
         add = ok & ~has
         # a full tuple gives up its highest photo index for the anchor
-        order = np.lexsort((cols, rows))
+        order = order_by(rows, cols)
         rows, cols = rows[order], cols[order]
         rank = np.arange(len(rows)) - np.searchsorted(rows, rows)
         drop = add[rows] & (rank >= max_candidates - 1)
         rows = np.concatenate([rows[~drop], np.flatnonzero(add)])
         cols = np.concatenate([cols[~drop], anchor[add]])
-    order = np.lexsort((cols, rows))  # each tuple in ascending photo order
+    order = order_by(rows, cols)  # each tuple in ascending photo order
     rows, cols = rows[order], cols[order]
     bounds = np.searchsorted(rows, np.arange(n + 1)).tolist()
     ph = cols.tolist()
