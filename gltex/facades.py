@@ -31,7 +31,7 @@ from itertools import combinations
 
 import numpy as np
 
-from gltex.arrays import unique_values
+from gltex.arrays import order_by, unique_values
 from gltex.errors import InputError
 from gltex.mesh import Mesh
 from gltex.up import Z_UP, check_up, horizontal_frame
@@ -262,7 +262,7 @@ def _neighbour_lists(pairs, normals, angle_deg, n_faces) -> tuple[np.ndarray, np
     pair_cos = np.einsum("ij,ij->i", normals[pairs[:, 0]], normals[pairs[:, 1]])
     pairs = pairs[pair_cos >= np.cos(min(np.pi, 2 * np.radians(angle_deg)))]
     both = np.concatenate([pairs, pairs[:, ::-1]])
-    both = both[np.lexsort((both[:, 1], both[:, 0]))]
+    both = both[order_by(both[:, 0], both[:, 1])]
     return np.searchsorted(both[:, 0], np.arange(n_faces + 1)), both[:, 1]
 
 

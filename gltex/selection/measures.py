@@ -26,6 +26,7 @@ from typing import Sequence
 
 import numpy as np
 
+from gltex.arrays import order_by
 from gltex.camera import Camera
 from gltex.errors import InputError
 from gltex.zbuffer.culling import face_geometry, viewing_angles
@@ -85,7 +86,7 @@ class Measures:
         if mask.size != m:
             raise InputError(f"face mask has {mask.size} entries for {m} faces")
         keep = mask[face]
-        order = np.lexsort((img[keep], face[keep]))
+        order = order_by(face[keep], img[keep])
         img, face = img[keep][order], face[keep][order]
         res, ang = res[keep][order], ang[keep][order]
         best_res = np.zeros(m)

@@ -14,6 +14,7 @@ from typing import Sequence
 import moderngl
 import numpy as np
 
+from gltex.arrays import order_by
 from gltex.camera import Camera, gl_matrix_bytes
 from gltex.gl.context import GLContext, read_attachment
 from gltex.progress import ProgressFn, silent
@@ -307,7 +308,7 @@ def resample_texels(gl: GLContext, page_size: tuple[int, int], rects: TexelRects
     group = np.asarray(rects.group, np.int64)
     width, height = rects.rect[:, 2] - rects.rect[:, 0], rects.rect[:, 3] - rects.rect[:, 1]
     single = (width == 1) & (height == 1)
-    order = np.lexsort((single, group))
+    order = order_by(group, single)
     bounds = np.searchsorted(group[order], np.arange(len(group_candidates) + 1))
     used = np.flatnonzero(bounds[1:] > bounds[:-1])
     for batch, layer_of in _batches(used, list(group_candidates), layers):
