@@ -1,11 +1,9 @@
-"""Colour observations' 3 x 3 window means against a per-point numpy loop, and the box
-filter's sums against cv2's normalised blur on the interior."""
+"""Colour observations' 3 x 3 window means against a per-point numpy loop."""
 
-import cv2
 import numpy as np
 
 from gltex.camera import Camera, Intrinsics, Pose
-from gltex.texturing.colour import ColourObservations, window_sums
+from gltex.texturing.colour import ColourObservations
 
 
 def _scene(n_points=4000, seed=3):
@@ -25,8 +23,6 @@ def test_window_means_match_a_per_point_loop():
     cam, pts, face, image, labels = _scene()
     obs = ColourObservations(pts, face)
     obs.add(0, cam, labels, image)
-    with_sums = ColourObservations(pts, face)  # the box-filter path of large observers
-    with_sums.add(0, cam, labels, image, window_sums(image))
 
     px, z = cam.project(pts)
     expected_idx, expected_rgb = [], []
@@ -39,16 +35,6 @@ def test_window_means_match_a_per_point_loop():
         expected_idx.append(k)
         expected_rgb.append(image[r - 1:r + 2, c - 1:c + 2].reshape(-1, 3).astype(float).mean(0))
     assert len(expected_idx) > 50
-    for o in (obs, with_sums):
-        np.testing.assert_array_equal(o.point[0], expected_idx)
-        np.testing.assert_allclose(o.rgb[0], np.array(expected_rgb), rtol=0, atol=1e-12)
-        assert (o.photo[0] == 0).all()
-
-
-def test_window_sums_are_nine_times_the_blur_inside():
-    image = np.random.default_rng(0).integers(0, 256, (60, 80, 3), dtype=np.uint8)
-    sums = window_sums(image)
-    assert sums.dtype == np.uint16 and sums.shape == image.shape
-    blur = cv2.blur(image.astype(np.float64), (3, 3))
-    np.testing.assert_allclose(sums[1:-1, 1:-1] / 9.0, blur[1:-1, 1:-1], atol=1e-9)
-    assert sums.max() <= 9 * 255
+    np.testing.assert_array_equal(obs.point[0], expected_idx)
+    np.testing.assert_allclose(obs.rgb[0], np.array(expected_rgb), rtol=0, atol=1e-12)
+    assert (obs.photo[0] == 0).all()

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import cv2
 import numpy as np
 
 from gltex.camera import Camera
@@ -50,12 +49,13 @@ class ColourObservations:
     point: list[np.ndarray] = field(default_factory=list)
     rgb: list[np.ndarray] = field(default_factory=list)
 
-    def add(self, photo_index: int, camera: Camera, labels: np.ndarray, image: np.ndarray,
-            sums: np.ndarray | None = None) -> None:
-        """Record the sample points that ``labels`` shows unoccluded in this photo.
-        ``sums``: ``window_sums(image)`` when the caller has it (worth it when the photo's
-        observers hold more than ``WINDOW_SUMS_MIN_POINTS`` points together: one box
-        filter then serves them all); without it the nine window pixels are gathered."""
+    def add(self, photo_index: int, camera: Camera, labels: np.ndarray, image: np.ndarray
+            ) -> None:
+        """Record the sample points that ``labels`` shows unoccluded in this photo: the
+        mean of the 3 x 3 window of ``image`` (h, w, 3) uint8 around each one's pixel.
+        The nine window pixels are gathered by flat ``take`` (0.4 us per point; a box
+        filter over the photo costs 45-215 ms, mostly the page faults of its fresh
+        36 MB result)."""
         if len(self.points) == 0:
             return
         ix, iy, ok = camera.pixel_indices(self.points, labels.shape, border=1)
@@ -66,29 +66,13 @@ class ColourObservations:
         idx, at = idx[seen], at[seen]
         if idx.size == 0:
             return
-        if sums is None:
-            rows = np.ascontiguousarray(image).reshape(-1, image.shape[2])
-            acc = np.zeros((idx.size, 3), np.uint16)
-            for off in (-w - 1, -w, -w + 1, -1, 0, 1, w - 1, w, w + 1):
-                acc += rows.take(at + off, axis=0)
-        else:
-            acc = sums.reshape(-1, 3).take(at, axis=0)
+        rows = np.ascontiguousarray(image).reshape(-1, image.shape[2])
+        acc = np.zeros((idx.size, 3), np.uint16)
+        for off in (-w - 1, -w, -w + 1, -1, 0, 1, w - 1, w, w + 1):
+            acc += rows.take(at + off, axis=0)
         self.photo.append(np.full(idx.size, photo_index, np.int64))
         self.point.append(idx)
         self.rgb.append(acc / 9.0)
-
-
-# observer points (all observers of a photo together) above which ``window_sums`` pays
-WINDOW_SUMS_MIN_POINTS = 100_000
-
-
-def window_sums(image: np.ndarray) -> np.ndarray:
-    """(h, w, 3) uint16: the sum of each pixel's 3 x 3 window of an (h, w, 3) uint8 photo
-    (exact; the one-pixel border, which observations skip, replicates the edge). One box
-    filter over a 6 MP photo costs about as much as gathering the nine window pixels of
-    20k points one offset at a time."""
-    return cv2.boxFilter(image, cv2.CV_16U, (3, 3), normalize=False,
-                         borderType=cv2.BORDER_REPLICATE)
 
 
 def _stable_order(keys: np.ndarray, n: int) -> np.ndarray:

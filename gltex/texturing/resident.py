@@ -56,8 +56,7 @@ from gltex.io.masks import observation_labels, resampling_depth
 from gltex.io.photos import PhotoCache
 from gltex.progress import ProgressFn, silent
 from gltex.scene import Scene
-from gltex.texturing.colour import (WINDOW_SUMS_MIN_POINTS, ColourObservations, solve_gains,
-                                   window_sums)
+from gltex.texturing.colour import ColourObservations, solve_gains
 from gltex.texturing.layers import PhotoLayers
 from gltex.texturing.pipeline import (
     LayoutPlan, TextureOptions, TextureResult, _report, build_model, check_visibility,
@@ -415,8 +414,6 @@ class ResidentScene:
         # effective masks of the cameras (user AND NOT detected occluders), as read
         any_mask = self._scene.mask_dir is not None or any(i in self._occ_keep for i in which)
         mask_of, held = ((lambda j: self._mask(which[j])) if any_mask else None), {}
-        n_observed = len(self._cobs_points[0]) + (len(self._obs_points[0])
-                                                   if opts.colour_adjust else 0)
 
         def mask(j):
             held[j] = mask_of(j)
@@ -430,11 +427,9 @@ class ResidentScene:
             keep = held.pop(j, None)
             # labels are 0 where masked; the observations' 3x3 windows need one more pixel
             labels = observation_labels(buf.labels, keep)
-            sums = window_sums(rgb) if n_observed > WINDOW_SUMS_MIN_POINTS else None
             if opts.colour_adjust:
-                obs.add(i, cam, labels, rgb, sums)
-            cobs.add(i, cam, labels, rgb, sums)
-            del sums
+                obs.add(i, cam, labels, rgb)
+            cobs.add(i, cam, labels, rgb)
             chunks[i] = ((tuple(obs.photo), tuple(obs.point), tuple(obs.rgb)),
                          (tuple(cobs.photo), tuple(cobs.point), tuple(cobs.rgb)))
             # the depth is already 0 where masked: resampling_depth grows that by a pixel,
