@@ -29,7 +29,8 @@ sys.path.insert(0, str(REPO))
 from gltex.evaluate import psnr_after_gain, render_model, ssim  # noqa: E402
 from gltex.gl import get_context  # noqa: E402
 from gltex.sample import generate_sample, load_sample  # noqa: E402
-from gltex.sample.evaluation import evaluate_model, summarize, training_visibility  # noqa
+from gltex.sample.evaluation import (  # noqa: E402
+    evaluate_model, summarize, training_resolutions, training_visibility, view_points)
 from gltex.scene import Scene, load_scene  # noqa: E402
 from gltex.texturing.pipeline import TextureOptions  # noqa: E402
 from gltex.texturing.resident import texture_scene  # noqa: E402
@@ -100,23 +101,9 @@ def _clear_resolution(smp, train, cam, labels, depth) -> np.ndarray:
     ranking of ``gltex.sample.evaluation._surface_masks``) of the best training photo that
     sees its surface point clear of the occluders over that of the best one that sees it
     at all (0 where none sees it clear; 1 where the best photo is clear)."""
-    hit = labels > 0
-    rows, cols = np.nonzero(hit)
-    pts = cam.unproject(np.stack([cols, rows], 1).astype(np.float64), depth[hit])
-    face = labels[hit].astype(np.int64)
-    normals = smp.mesh.face_normals[face - 1]
+    rows, cols, pts, face, normals = view_points(smp, cam, labels, depth)
     best_any, best_clear = np.zeros(len(pts)), np.zeros(len(pts))
-    for tcam, lab, occ in zip(smp.cameras, train.mesh_labels, train.tree):
-        ix, iy, ok = tcam.pixel_indices(pts, lab.shape)
-        vis = np.zeros(len(pts), bool)
-        vis[ok] = lab[iy[ok], ix[ok]] == face[ok]
-        hidden = np.zeros(len(pts), bool)
-        hidden[vis] = occ[iy[vis], ix[vis]]
-        to_cam = tcam.center - pts
-        cos = np.abs(np.einsum("ij,ij->i", to_cam, normals)) / np.maximum(
-            np.linalg.norm(to_cam, axis=1), 1e-9)
-        z = tcam.pose.transform(pts)[:, 2]
-        res = np.where(vis, tcam.intrinsics.fx / np.maximum(z, 1e-9) * cos, 0.0)
+    for _, hidden, res in training_resolutions(smp, train, pts, face, normals):
         best_any = np.maximum(best_any, res)
         best_clear = np.maximum(best_clear, np.where(hidden, 0.0, res))
     out = np.zeros(labels.shape)

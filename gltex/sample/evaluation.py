@@ -57,34 +57,48 @@ def training_visibility(gl, smp) -> SampleVisibility:
     return SampleVisibility(mesh_labels, tree)
 
 
-def _surface_masks(smp, train: SampleVisibility, cam, labels, depth, best: int = 3):
-    """(seen_any, tree_any, tree_in_best) masks of the eval view's pixels: the surface
-    point is seen, clear of the tree, by some training photo; hidden by the tree in at
-    least one photo that
-    would see it without the tree, hidden in one of its ``best`` best-resolution photos
-    (fx / depth * cos(viewing angle), px per metre)."""
+def view_points(smp, cam, labels, depth):
+    """(rows, cols, points (k, 3), face + 1 (k,), normals (k, 3)) of the surface points an
+    eval view's pixels show (``labels`` > 0, metric ``depth``)."""
     hit = labels > 0
     rows, cols = np.nonzero(hit)
     pts = cam.unproject(np.stack([cols, rows], 1).astype(np.float64), depth[hit])
     face = labels[hit].astype(np.int64)  # face + 1
-    normals = smp.mesh.face_normals[face - 1]
-    seen = np.zeros(len(pts), bool)
-    treed = np.zeros(len(pts), bool)
-    top_res = np.zeros((len(pts), best), np.float32)   # best resolutions so far
-    top_tree = np.zeros((len(pts), best), bool)        # ... and whether the tree hid them
+    return rows, cols, pts, face, smp.mesh.face_normals[face - 1]
+
+
+def training_resolutions(smp, train: SampleVisibility, pts, face, normals):
+    """Per training photo, (seen (k,) bool, hidden (k,) bool, resolution (k,)): whether it
+    sees each surface point (its label buffer shows the point's face), whether the tree
+    (occluders) hides it there, and the resolution it offers (fx / depth * cos(viewing
+    angle), px per metre; 0 where it does not see the point)."""
     for tcam, lab, tr in zip(smp.cameras, train.mesh_labels, train.tree):
         ix, iy, ok = tcam.pixel_indices(pts, lab.shape)
         vis = np.zeros(len(pts), bool)
         vis[ok] = lab[iy[ok], ix[ok]] == face[ok]
         hidden = np.zeros(len(pts), bool)
         hidden[vis] = tr[iy[vis], ix[vis]]
-        seen |= vis & ~hidden
-        treed |= hidden
         to_cam = tcam.center - pts
         dist = np.linalg.norm(to_cam, axis=1)
         z = tcam.pose.transform(pts)[:, 2]
         cos = np.abs(np.einsum("ij,ij->i", to_cam, normals)) / np.maximum(dist, 1e-9)
-        res = np.where(vis, tcam.intrinsics.fx / np.maximum(z, 1e-9) * cos, 0.0)
+        yield vis, hidden, np.where(vis, tcam.intrinsics.fx / np.maximum(z, 1e-9) * cos, 0.0)
+
+
+def _surface_masks(smp, train: SampleVisibility, cam, labels, depth, best: int = 3):
+    """(seen_any, tree_any, tree_in_best) masks of the eval view's pixels: the surface
+    point is seen, clear of the tree, by some training photo; hidden by the tree in at
+    least one photo that
+    would see it without the tree, hidden in one of its ``best`` best-resolution photos
+    (``training_resolutions``)."""
+    rows, cols, pts, face, normals = view_points(smp, cam, labels, depth)
+    seen = np.zeros(len(pts), bool)
+    treed = np.zeros(len(pts), bool)
+    top_res = np.zeros((len(pts), best), np.float32)   # best resolutions so far
+    top_tree = np.zeros((len(pts), best), bool)        # ... and whether the tree hid them
+    for vis, hidden, res in training_resolutions(smp, train, pts, face, normals):
+        seen |= vis & ~hidden
+        treed |= hidden
         allr = np.concatenate([top_res, res[:, None].astype(np.float32)], 1)
         allt = np.concatenate([top_tree, hidden[:, None]], 1)
         keep = np.argsort(-allr, axis=1, kind="stable")[:, :best]
