@@ -10,8 +10,8 @@ they save, and beside llvmpipe's own render threads and the photo-decoding pool 
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import Iterator
 
 from threadpoolctl import threadpool_limits
 
