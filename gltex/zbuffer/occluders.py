@@ -606,7 +606,8 @@ def detect_occluders(gl: GLContext, cameras: Sequence[Camera], face_normals: np.
                               settings.max_angle_deg)
     warper = _Warper(gl, smalls, depths, settings)
     rays: dict[tuple, np.ndarray] = {}  # undistorted rays of the reduced grid, per lens
-    aux: dict[int, tuple] = {}  # per photo: (contested, its log RGB, neighbours' log gains)
+    aux: dict[int, tuple] = {}  # points3d, per photo: (contested, its log RGB,
+    # its neighbours' log gains)
 
     def rays_of(i: int) -> np.ndarray:
         """(h, w, 2) undistorted normalised coordinates of photo i's reduced pixels."""
@@ -642,7 +643,7 @@ def detect_occluders(gl: GLContext, cameras: Sequence[Camera], face_normals: np.
                               settings.affine_gain, return_contested=True)
         score, contested, lt = res if isinstance(res, tuple) else (res, None, None)
         score[~ok] = 0.0
-        if contested is not None:
+        if settings.points3d and contested is not None:  # what splatted() needs
             aux[i] = (contested & ok, lt, _log_gains(smalls[i], warped))
         if settings.grow_regions and contested is not None:
             score = _grow_regions(score, contested & ok, lt, settings.tol)
