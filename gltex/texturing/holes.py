@@ -376,6 +376,21 @@ def _inpaint_whole(rgba: np.ndarray, fill: np.ndarray, hole_stats: np.ndarray,
 
 
 INPAINT_RADIUS = 3  # texels (cv2.inpaint, Telea)
+INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may interact: the
+# margin an inpainting crop keeps around its holes
+
+
+def inpaint_jobs(jobs) -> None:
+    """cv2.inpaint (Telea, ``INPAINT_RADIUS``) for each job (out, src, fill): the ``fill``
+    (h, w) bool texels of ``src``'s RGB (h, w, >= 3), written into ``out``'s RGB (h, w,
+    >= 3) once every job is done (``out`` may be ``src``; the crops are disjoint), the
+    jobs side by side on the thread pool."""
+    def run(job):
+        _, src, fill = job
+        return cv2.inpaint(np.ascontiguousarray(src[..., :3]), fill.view(np.uint8),
+                           INPAINT_RADIUS, cv2.INPAINT_TELEA)
+    for (out, _, fill), rgb in zip(jobs, list(thread_pool().map(run, jobs))):
+        out[fill, :3] = rgb[fill]
 
 
 def fill_rect(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
@@ -426,8 +441,6 @@ def fill_rect_mapped(color: np.ndarray, info: np.ndarray, max_hole_texels: int,
 
 # --- a whole page at once ------------------------------------------------------------
 
-_INPAINT_MARGIN = 2 * (2 * INPAINT_RADIUS + 1)  # texels around the holes an inpainting
-# crop keeps (rect_update's cluster crops keep as much)
 
 
 def _nearest_into(color32, seen, not_seen, sl, buffers=None) -> None:
@@ -569,19 +582,14 @@ def fill_page(color: np.ndarray, info: np.ndarray, rects: np.ndarray, max_holes,
                                                  int(n_inside[k] - n_seen[k]),
                                                  int(max_holes[k]))
         if fill.any():
-            jobs += [(sl, crop, fill[crop])
-                     for crop in _inpaint_crops(fill, stats, small, _INPAINT_MARGIN)]
+            jobs += [(color[sl][crop], color[sl][crop], fill[crop])
+                     for crop in _inpaint_crops(fill, stats, small, INPAINT_REACH)]
             final_alpha[sl][fill] = 255
             n_filled[k] = int(np.count_nonzero(fill))
         if large is not None:
             large_holes.append((sl, large))
 
-    def inpaint(job):
-        sl, crop, m = job
-        rgb = np.ascontiguousarray(color[sl][crop][..., :3])
-        return cv2.inpaint(rgb, m.view(np.uint8), INPAINT_RADIUS, cv2.INPAINT_TELEA)
-    for (sl, crop, m), rgb in zip(jobs, list(thread_pool().map(inpaint, jobs))):
-        color[sl][crop][m, :3] = rgb[m]
+    inpaint_jobs(jobs)
     for sl, large in large_holes:
         color32[sl][large] = unseen32  # alpha 0
     alpha[...] = final_alpha  # the same outside the rectangles

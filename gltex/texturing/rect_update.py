@@ -34,6 +34,7 @@ from gltex.texturing.holes import (
     ALPHA_MASK,
     BAND,
     INPAINT_RADIUS,
+    INPAINT_REACH,
     LARGE,
     RGB_MASK,
     SEEN,
@@ -42,11 +43,11 @@ from gltex.texturing.holes import (
     HoleMap,
     fill_rect,
     hole_map,
+    inpaint_jobs,
     rgb32,
     texels32,
     update_hole_map,
 )
-from gltex.texturing.threads import thread_pool
 
 MAX_APPROX_STEPS = 2
 PARTIAL_MAX_FRACTION = 0.5   # more dirty texel area than this: resample the whole rectangle
@@ -101,24 +102,9 @@ def make_state(static, texel, candidates, primary, versions, gains, p, stats, ra
                      unseen.astype(np.int64), approx_steps, holes)
 
 
-_INPAINT_REACH = 2 * (2 * INPAINT_RADIUS + 1)  # holes closer than this may interact
 # known texels farther than this from every hole texel do not enter its inpainting
 # (Telea reads known texels within the radius and their image gradients, one further)
 _INPAINT_DEPENDS = 2 * INPAINT_RADIUS + 1
-
-
-def _inpaint_slices(rgba: np.ndarray, fill: np.ndarray, crops: list, out: np.ndarray
-                    ) -> None:
-    """cv2.inpaint (Telea) of the ``fill`` texels of ``rgba``'s RGB within each crop
-    (slices, disjoint: ``_small_hole_clusters``' crops), side by side on the thread pool;
-    written into ``out``'s RGB after all are done (``out`` may be ``rgba``). ``fill``:
-    a mask, or the HoleMap's kinds (the SMALL ones are filled)."""
-    def inpaint(sl):
-        m = fill[sl] if fill.dtype == bool else fill[sl] == SMALL
-        return sl, m, cv2.inpaint(np.ascontiguousarray(rgba[sl][..., :3]), m.view(np.uint8),
-                                  INPAINT_RADIUS, cv2.INPAINT_TELEA)
-    for sl, m, crop in list(thread_pool().map(inpaint, crops)):
-        out[sl][m, :3] = crop[m]
 
 
 def fill_mapped(color: np.ndarray, hm: HoleMap, unseen_rgb) -> None:
@@ -134,7 +120,7 @@ def fill_mapped(color: np.ndarray, hm: HoleMap, unseen_rgb) -> None:
     if hm.small_idx.size:
         if hm.crops is None:
             hm.crops = _small_hole_clusters(hm.kind.shape, hm.cstats, hm.small)
-        _inpaint_slices(color, hm.kind, hm.crops, color)
+        inpaint_jobs([(color[sl], color[sl], hm.kind[sl] == SMALL) for sl in hm.crops])
         flat[hm.small_idx] |= ALPHA_MASK
     flat[hm.band_idx] |= ALPHA_MASK
     flat[hm.large_idx] = rgb32(unseen_rgb)  # alpha 0
@@ -341,7 +327,7 @@ def _small_hole_clusters(fill_shape, cstats: np.ndarray, small: np.ndarray):
     """Crops (slices) of the clusters of small holes: holes closer than the inpainting's
     reach share one, each with that reach as margin (disjoint)."""
     h, w = fill_shape
-    r = _INPAINT_REACH
+    r = INPAINT_REACH
     ids = np.flatnonzero(small)
     if ids.size == 0:
         return []
@@ -478,22 +464,14 @@ def _refill_everywhere(old, old_map, new_map, scale, raw_color, unseen_rgb) -> n
     for sl in new_map.crops:
         near_c = _nearest_crop(flat, new_map, sl)
         if _cluster_changed(old, old_map, kind, sl, near_c, scale):
-            redo.append((sl, near_c))
-    _inpaint_nearest_crops(pixels, kind, redo)
+            redo.append((pixels[sl], _texels4(near_c), kind[sl] == SMALL))
+    inpaint_jobs(redo)
     return pixels
 
 
-def _inpaint_nearest_crops(pixels: np.ndarray, kind: np.ndarray, jobs: list) -> None:
-    """cv2.inpaint (Telea) of the SMALL texels of each (crop, nearest-filled texels of
-    the crop) job, side by side on the thread pool, written into ``pixels``' RGB."""
-    def inpaint(job):
-        sl, near_c = job
-        m = kind[sl] == SMALL
-        rgb = near_c.view(np.uint8).reshape(*near_c.shape, 4)[..., :3]
-        return sl, m, cv2.inpaint(np.ascontiguousarray(rgb), m.view(np.uint8),
-                                  INPAINT_RADIUS, cv2.INPAINT_TELEA)
-    for sl, m, rgb in list(thread_pool().map(inpaint, jobs)):
-        pixels[sl][m, :3] = rgb[m]
+def _texels4(texels: np.ndarray) -> np.ndarray:
+    """(h, w, 4) uint8 view of (h, w) uint32 texels (``holes.texels32``' layout)."""
+    return texels.view(np.uint8).reshape(*texels.shape, 4)
 
 
 def _nearest_crop(raw32: np.ndarray, hm: HoleMap, sl) -> np.ndarray:
@@ -552,8 +530,8 @@ def _refill_local(old, old_map, new_map, scale, raw_color, unseen_rgb, windows
             continue  # nothing it reads changed
         near_c = _nearest_crop(raw32, new_map, sl)
         if _cluster_changed(old, old_map, kind, sl, near_c, scale):
-            redo.append((sl, near_c))
-    _inpaint_nearest_crops(pixels, kind, redo)
+            redo.append((pixels[sl], _texels4(near_c), kind[sl] == SMALL))
+    inpaint_jobs(redo)
     return pixels
 
 
