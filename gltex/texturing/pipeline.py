@@ -148,7 +148,7 @@ def plan_layout(scene: Scene, seg: FacadeSegmentation, vis, gains: np.ndarray,
             suspect_photos,
         )
 
-        # the photo-consistency deviations, shared by the suspects and the anchors' MRF
+        # the photo-consistency deviations, shared by the suspects and the anchors' costs
         deviation = (colour_deviation(centroid_obs, gains, len(faces))
                      if centroid_obs.photo else None)
         suspect = suspect_photos(centroid_obs, gains, len(faces), len(cameras),
@@ -184,13 +184,20 @@ def reference_resolution(placed: list) -> float:
     return 1.0 / float(np.median(gsd_values))
 
 
+def max_hole_texels(width: int, height: int, options: TextureOptions) -> int:
+    """The largest hole (texels) inpainted in a placed rectangle of ``width`` x ``height``
+    texels: ``options.max_hole_texels``, else 0.5 % of the rectangle inside its padding
+    (at least 64)."""
+    inner = (width - 2 * PAD) * (height - 2 * PAD)
+    return options.max_hole_texels or max(64, int(0.005 * inner))
+
+
 def fill_placed(color: np.ndarray, info: np.ndarray, p, options: TextureOptions):
     """Fill the holes of one placed rectangle of a page in place (``color``/``info`` are
     the page's arrays); returns its FillStats."""
     sl = np.s_[p.y:p.y + p.height, p.x:p.x + p.width]
-    inner = (p.width - 2 * PAD) * (p.height - 2 * PAD)
-    max_hole = options.max_hole_texels or max(64, int(0.005 * inner))
-    return fill_rect(color[sl], info[sl], max_hole, options.unseen_rgb, pad=PAD)
+    return fill_rect(color[sl], info[sl], max_hole_texels(p.width, p.height, options),
+                     options.unseen_rgb, pad=PAD)
 
 
 def fill_pages(colors: list, infos: list, placed: list, options: TextureOptions) -> list:
@@ -206,9 +213,7 @@ def fill_pages(colors: list, infos: list, placed: list, options: TextureOptions)
             continue
         rects = np.array([(placed[k].x, placed[k].y, placed[k].width, placed[k].height)
                           for k in ks], np.int64).reshape(-1, 4)
-        inner = (rects[:, 2] - 2 * PAD) * (rects[:, 3] - 2 * PAD)
-        max_hole = (np.full(len(ks), options.max_hole_texels) if options.max_hole_texels
-                    else np.maximum(64, (0.005 * inner).astype(np.int64)))
+        max_hole = [max_hole_texels(placed[k].width, placed[k].height, options) for k in ks]
         for k, s in zip(ks, fill_page(color, info, rects, max_hole, options.unseen_rgb,
                                       pad=PAD, scratch=scratch)):
             stats[k] = s

@@ -61,7 +61,7 @@ from gltex.texturing.layers import PhotoLayers
 from gltex.texturing.pipeline import (
     LayoutPlan, TextureOptions, TextureResult, _report, build_model, check_visibility,
     colour_observers, facade_index_of_faces, fill_pages, finish_report, layer_capacity,
-    plan_layout, reference_resolution, scene_gains, segment_scene)
+    max_hole_texels, plan_layout, reference_resolution, scene_gains, segment_scene)
 from gltex.texturing.facade_layout import PAD
 from gltex.texturing.rect_update import (Decision, RectState, composite, decide, dirty_windows,
                                        fill_rect_fast, make_state, moved, refill_changed, scaled)
@@ -655,8 +655,7 @@ class ResidentScene:
         for key, parts in per_rect.items():
             p, window, color, info = parts[0]
             d = decisions[key]
-            inside = max(1, (p.width - 2 * PAD) * (p.height - 2 * PAD))
-            max_hole = options.max_hole_texels or max(64, int(0.005 * inside))
+            max_hole = max_hole_texels(p.width, p.height, options)
             if d.kind == "redo":
                 raw_color, raw_info = np.ascontiguousarray(color).copy(), np.ascontiguousarray(info)
                 pixels, steps = np.ascontiguousarray(color), 0
