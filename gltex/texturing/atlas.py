@@ -37,6 +37,7 @@ from gltex.texturing.colour import ColourObservations
 from gltex.texturing.packing import pack_shelves
 from gltex.texturing.resample import PageLayout
 from gltex.zbuffer import Visibility
+from gltex.zbuffer.culling import signed_pixel_areas
 
 PAD = 2
 INFEASIBLE = 1e6
@@ -75,8 +76,7 @@ def pair_pixel_areas(cameras: list[Camera], vertices: np.ndarray, faces: np.ndar
         if not sel.size:
             continue
         px = cam.project(vertices)[0][faces[face[sel]]]  # (k, 3, 2) corner pixels
-        e1, e2 = px[:, 1] - px[:, 0], px[:, 2] - px[:, 0]
-        out[sel] = np.abs(0.5 * (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]))
+        out[sel] = np.abs(signed_pixel_areas(px))
     return out
 
 

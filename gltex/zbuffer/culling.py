@@ -59,5 +59,11 @@ def projected_areas(camera, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarr
     negative)."""
     px, z = camera.project(np.asarray(triangles, dtype=np.float64).reshape(-1, 3))
     px = px.reshape(-1, 3, 2)
+    return signed_pixel_areas(px), px, z.reshape(-1, 3)
+
+
+def signed_pixel_areas(px: np.ndarray) -> np.ndarray:
+    """(k,) signed area (pixels^2) of triangles given by their corner pixels (k, 3, 2):
+    positive for a front-facing triangle (``projected_areas``)."""
     e1, e2 = px[:, 1] - px[:, 0], px[:, 2] - px[:, 0]
-    return -0.5 * (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]), px, z.reshape(-1, 3)
+    return -0.5 * (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
