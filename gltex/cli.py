@@ -191,10 +191,11 @@ def _add_texture(sub) -> None:
                    help=f"texture page side, texels (default {TextureOptions.page_size})")
     p.add_argument("--no-colour-adjust", action="store_true",
                    help="do not solve per-photo exposure gains")
-    p.add_argument("--occluders", choices=("on", "off"),
+    p.add_argument("--occluders", choices=("on", "3d", "off"),
                    default="on" if TextureOptions.detect_occluders else "off",
                    help="detect what stands in front of the mesh in each photo (trees, cars, "
-                        "people) and leave it out (default "
+                        "people) and leave it out; 3d: the detections also placed in 3-D "
+                        "and marked in every photo (default "
                         f"{'on' if TextureOptions.detect_occluders else 'off'})")
     p.add_argument("--save-buffers", type=Path, default=None, metavar="DIR",
                    help="write each photo's detected occlusion (NAME.occlusion.png) there")
@@ -230,7 +231,8 @@ def _run_texture(args) -> int:
         options = TextureOptions(mode=args.mode, gsd=args.gsd, max_angle_deg=args.max_angle,
                                  max_texels=args.max_texels, page_size=args.page_size,
                                  colour_adjust=not args.no_colour_adjust,
-                                 detect_occluders=args.occluders == "on",
+                                 detect_occluders=args.occluders in ("on", "3d"),
+                                 occluder_points3d=args.occluders == "3d",
                                  occlusion_dir=None if args.save_buffers is None
                                  else str(args.save_buffers))
     check_output(args.out)

@@ -83,7 +83,10 @@ class TextureOptions:
     test; the soft weight 1 - occlusion multiplied into the blending weight);
     occluder_neighbours: photos compared with each photo; occluder_grid: long side
     (pixels) of the reduced grid detection works on; occluder_tol: log-RGB difference at
-    which two views of a surface point disagree; occlusion_dir: also write each photo's
+    which two views of a surface point disagree; occluder_points3d: also place the
+    detections in 3-D and mark them in every photo (``DetectionSettings.points3d``: a
+    flat-painted car found from its details; it lowers the Sceaux leave-one-out, so off);
+    occlusion_dir: also write each photo's
     detected occlusion there as STEM.occlusion.png (STEM: the photo's name without its
     extension; reduced grid, 255 = occluded; ``gltex texture --save-buffers``)."""
 
@@ -107,6 +110,7 @@ class TextureOptions:
     occluder_neighbours: int = 5
     occluder_grid: int = 320
     occluder_tol: float = 0.3
+    occluder_points3d: bool = False
     occlusion_dir: str | None = None
 
     def __post_init__(self):

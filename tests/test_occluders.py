@@ -211,3 +211,40 @@ def test_ortho_command_detects_occluders_on_request(hard_sample, tmp_path, capsy
                "--out", str(tmp_path / "pts"), "--occluders", "on"])
     err = capsys.readouterr().err
     assert rc == 2 and "--occluders on needs --mesh" in err and "Traceback" not in err
+
+
+def test_texture_command_places_detections_in_3d_on_request(hard_sample, tmp_path,
+                                                             monkeypatch):
+    """gltex texture --occluders 3d runs the detection with its 3-D step
+    (DetectionSettings.points3d, through TextureOptions.occluder_points3d) and says so in
+    model.json; --occluders on keeps it off."""
+    import json
+
+    import gltex.texturing.resident as resident
+    from gltex.cli import main
+
+    _, smp = hard_sample
+    root = smp.root
+    seen = []
+    real = resident.detect_occluders
+
+    def recording(*args, **kwargs):
+        seen.append(kwargs["settings"])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(resident, "detect_occluders", recording)
+    common = ["texture", "--mesh", str(root / "mesh.ply"), "--colmap", str(root / "sparse"),
+              "--images", str(root / "images"), "--gsd", "0.05"]
+    assert main(common + ["--out", str(tmp_path / "3d"), "--occluders", "3d"]) == 0
+    report = json.loads((tmp_path / "3d" / "model.json").read_text())
+    assert [s.points3d for s in seen] == [True]
+    assert report["options"]["occluder_points3d"] is True
+    assert report["occluders"]["detected"] and report["occluders"]["points3d"] is True
+    assert main(common + ["--out", str(tmp_path / "on"), "--occluders", "on"]) == 0
+    assert [s.points3d for s in seen] == [True, False]
+    # the 3-D step marks more of the occluders (measured: 11 photos with detections,
+    # 0.773 of a photo left out in all, against 9 and 0.679)
+    left_3d = report["occluders"]["ignored_fraction"]
+    left_2d = json.loads((tmp_path / "on" / "model.json").read_text()
+                         )["occluders"]["ignored_fraction"]
+    assert len(left_3d) >= len(left_2d) and sum(left_3d.values()) > 1.1 * sum(left_2d.values())

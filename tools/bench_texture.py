@@ -37,21 +37,6 @@ from gltex.texturing.resident import texture_scene  # noqa: E402
 
 from tests.naive_texturer import naive_texture  # noqa: E402  (the baseline)
 
-def _with_points3d(scene, options, gl):
-    """texture_scene with the resident texturer's detection settings given points3d."""
-    import functools
-
-    import gltex.texturing.resident as resident
-    from gltex.zbuffer.occluders import DetectionSettings
-
-    plain = resident.DetectionSettings
-    resident.DetectionSettings = functools.partial(DetectionSettings, points3d=True)
-    try:
-        return texture_scene(scene, options, gl=gl)
-    finally:
-        resident.DetectionSettings = plain
-
-
 # mode -> how to texture a scene with it: gltex's two modes and the naive baseline
 MODES = {
     "naive": lambda scene, gl: naive_texture(scene, gl=gl),
@@ -62,11 +47,11 @@ MODES = {
         scene, TextureOptions(mode="facade", detect_occluders=True), gl=gl),
     "atlas+occ": lambda scene, gl: texture_scene(
         scene, TextureOptions(mode="atlas", detect_occluders=True), gl=gl),
-    # ... with the detections placed in 3-D (DetectionSettings.points3d, not a TextureOption)
-    "facade+occ3d": lambda scene, gl: _with_points3d(
-        scene, TextureOptions(mode="facade", detect_occluders=True), gl),
-    "atlas+occ3d": lambda scene, gl: _with_points3d(
-        scene, TextureOptions(mode="atlas", detect_occluders=True), gl),
+    # ... with the detections placed in 3-D (TextureOptions.occluder_points3d)
+    "facade+occ3d": lambda scene, gl: texture_scene(scene, TextureOptions(
+        mode="facade", detect_occluders=True, occluder_points3d=True), gl=gl),
+    "atlas+occ3d": lambda scene, gl: texture_scene(scene, TextureOptions(
+        mode="atlas", detect_occluders=True, occluder_points3d=True), gl=gl),
 }
 SCEAUX = REPO.parent / "shared" / "real" / "sceaux"
 

@@ -125,6 +125,9 @@ class TextureJobOptions(Strict):
                                      "side (pixels) of the grid detection works on")
     occluder_tol: float = Field(_T.occluder_tol, gt=0, le=5, description="log-RGB "
                                 "difference at which two views of a point disagree")
+    occluder_points3d: StrictBool = Field(
+        _T.occluder_points3d, description="also place the detections in 3-D and mark them "
+        "in every photo (finds a flat-painted car from its details)")
     rebalance: StrictBool = Field(False, description="re-texture after a pose update: "
                                   "re-solve every photo's exposure gain (false: only the "
                                   "moved photos', the others held, so only what the moved "

@@ -358,6 +358,7 @@ class ResidentScene:
             return {"detected": False}
         return {"detected": True, "method": "neighbours warped through the mesh "
                 "(gltex.zbuffer.occluders)", "neighbours": self.options.occluder_neighbours,
+                "points3d": self.options.occluder_points3d,
                 "ignored_fraction": {self._cameras[i].name: round(float(1 - k.mean()), 5)
                                      for i, k in sorted(self._occ_keep.items())}}
 
@@ -371,7 +372,8 @@ class ResidentScene:
         rend = self._ensure_renderer()
         pts, pface = self._obs_points
         settings = DetectionSettings(neighbours=opts.occluder_neighbours,
-                                     grid=opts.occluder_grid, tol=opts.occluder_tol)
+                                     grid=opts.occluder_grid, tol=opts.occluder_tol,
+                                     points3d=opts.occluder_points3d)
 
         def buffers(camera):  # the reduced grid's camera
             b = rend.render(camera)
