@@ -7,6 +7,15 @@ below the resampling shader's 1 % shadow-test tolerance) as layers of one
 layers when a pass needs photos that are not resident. Memory: ``capacity * W * H *
 BYTES_PER_TEXEL`` bytes of GPU memory (host memory on llvmpipe); ``layers_for_budget``
 picks the capacity.
+
+When a run needs more photos than there are layers, photos are evicted and uploaded again;
+each upload of an evicted photo renders its depth buffer again, the costliest part of an
+upload (about 0.8 s of llvmpipe for 12 MP, against 0.1 s to decode the photo). A pass that
+knows the order in which it will need photos says so (``expect``; ``lru_after`` predicts
+which photos each step leaves resident, so the order can be planned without uploading).
+Then, with ``depth_store_bytes``, the half-float depth buffers of uploaded photos that a
+coming step will upload again are kept in host memory, those uploaded soonest first
+(Belady's rule), so that their next upload skips the render.
 """
 
 from __future__ import annotations
@@ -32,18 +41,45 @@ def layers_for_budget(width: int, height: int, budget_bytes: int, n_photos: int)
     return int(max(1, min(MAX_LAYERS, n_photos, budget_bytes // per_layer)))
 
 
+def _half(depth: np.ndarray) -> np.ndarray:
+    """A depth buffer as the layers hold it: float16. 0 (nothing) stays 0; a depth beyond
+    65 km becomes inf, which hides nothing (the shadow test is z > d (1 + rel) + abs)."""
+    with np.errstate(over="ignore"):
+        return np.asarray(depth).astype(np.float16, copy=False)
+
+
+def lru_after(resident: Sequence[int], photos: Sequence[int], capacity: int) -> list[int]:
+    """The photos resident after ``PhotoLayers.ensure(photos)``, least recently used first,
+    given those resident before (``resident``, least recently used first): the photos
+    asked for that are resident move to the end in the order asked, and the missing ones,
+    in the order asked, take free layers, then the layer of the least recently used photo
+    not asked for. Lets a pass plan its order without uploading anything."""
+    photos = list(dict.fromkeys(int(p) for p in photos))
+    asked = set(photos)
+    held = set(resident)
+    order = [p for p in resident if p not in asked] + [p for p in photos if p in held]
+    for p in photos:
+        if p in held:
+            continue
+        if len(order) >= capacity:
+            order.pop(next(k for k, q in enumerate(order) if q not in asked))
+        order.append(p)
+    return order
+
+
 class PhotoLayers:
     """GPU-resident photos + depth buffers, indexed by photo index, LRU-evicted.
 
     load_photo(i) -> (H, W, 3) uint8 RGB, or (H, W, 4) RGBA whose alpha is a per-pixel
     weight (255 = full; the resampling shader multiplies it into the sample's weight);
     load_depth(i) -> (H, W) float32 metric depth of the distorted photo (0 = nothing),
-    both called only for photos not resident.
+    both called only for photos not resident (load_depth not for a photo whose depth is
+    kept, see ``depth_store_bytes`` and ``expect``).
     """
 
     def __init__(self, gl: GLContext, cameras: Sequence[Camera], capacity: int,
                  load_photo: Callable[[int], np.ndarray],
-                 load_depth: Callable[[int], np.ndarray]):
+                 load_depth: Callable[[int], np.ndarray], *, depth_store_bytes: int = 0):
         self.gl = gl
         self.cameras = list(cameras)
         self.capacity = int(min(capacity, MAX_LAYERS))
@@ -60,8 +96,14 @@ class PhotoLayers:
         self._load_depth = load_depth
         self._layer_of: OrderedDict[int, int] = OrderedDict()  # photo -> layer, LRU order
         self.uploads = 0
+        self.depth_store_bytes = int(depth_store_bytes)
+        self._stored: dict[int, np.ndarray] = {}  # photo -> float16 depth (expected again)
+        self.depths_reused = 0
+        # (photos asked for, photos it will upload) of each coming ensure() call (expect)
+        self._future: list[tuple[set[int], set[int]]] = []
 
     def resident(self) -> dict[int, int]:
+        """photo -> layer of the resident photos, least recently used first."""
         return dict(self._layer_of)
 
     def ensure(self, photos: Sequence[int]) -> dict[int, int]:
@@ -69,6 +111,8 @@ class PhotoLayers:
         photos = list(dict.fromkeys(int(p) for p in photos))
         if len(photos) > self.capacity:
             raise GltexError(f"{len(photos)} photos needed at once, capacity {self.capacity}")
+        if self._future and self._future[0][0] == set(photos):
+            self._future.pop(0)
         for p in photos:
             if p in self._layer_of:
                 self._layer_of.move_to_end(p)
@@ -78,11 +122,50 @@ class PhotoLayers:
             if free:
                 layer = free.pop(0)
             else:
-                victim = next(q for q in self._layer_of if q not in photos)
-                layer = self._layer_of.pop(victim)
+                layer = self._layer_of.pop(self._victim(set(photos)))
             self._upload(p, layer)
             self._layer_of[p] = layer
+        self._forget_unexpected()
         return {p: self._layer_of[p] for p in photos}
+
+    def expect(self, batches: Sequence[Sequence[int]]) -> None:
+        """The photo sets the coming ``ensure`` calls will ask for, in order (each call
+        that asks for the first one drops it); replaces what was expected before. Which
+        photos each call will upload is predicted with ``lru_after``."""
+        self._future = []
+        resident = list(self._layer_of)
+        for photos in batches:
+            photos = [int(p) for p in photos]
+            held = set(resident)
+            self._future.append((set(photos), {p for p in photos if p not in held}))
+            resident = lru_after(resident, photos, self.capacity)
+        self._forget_unexpected()
+
+    def _next_use(self, photo: int) -> int:
+        """Index in the expected order of the next call that will upload ``photo``
+        (len: none)."""
+        return next((k for k, (_, up) in enumerate(self._future) if photo in up),
+                    len(self._future))
+
+    def _victim(self, asked: set[int]) -> int:
+        """The photo to evict: the least recently used one not asked for (as
+        ``lru_after`` predicts)."""
+        return next(q for q in self._layer_of if q not in asked)
+
+    def _keep_depth(self, photo: int, half: np.ndarray) -> None:
+        """Keep ``photo``'s float16 depth if an expected call will upload it again, within
+        ``depth_store_bytes``: the kept depths uploaded latest are dropped first (Belady's
+        rule)."""
+        if self.depth_store_bytes <= 0 or self._next_use(photo) == len(self._future):
+            return
+        self._stored[photo] = half
+        while sum(d.nbytes for d in self._stored.values()) > self.depth_store_bytes:
+            del self._stored[max(self._stored, key=self._next_use)]
+
+    def _forget_unexpected(self) -> None:
+        """Drop kept depths that no expected call will upload."""
+        for p in [p for p in self._stored if self._next_use(p) == len(self._future)]:
+            del self._stored[p]
 
     def put(self, photo: int, rgb: np.ndarray, depth: np.ndarray) -> bool:
         """Upload ``photo`` from what the caller already has (its photo as ``load_photo``
@@ -102,14 +185,39 @@ class PhotoLayers:
         self._layer_of.move_to_end(photo)
         return True
 
+    def keep(self, photo: int, depth: np.ndarray) -> bool:
+        """Keep ``photo``'s depth buffer (as ``load_depth`` gives it) in host memory for
+        its next upload, e.g. the depth the visibility pass rendered for a photo that found
+        no free layer. Within ``depth_store_bytes`` the latest kept win; a later
+        ``expect`` drops the ones no expected call uploads. True when kept."""
+        photo = int(photo)
+        if photo in self._layer_of or self.depth_store_bytes <= 0:
+            return False
+        half = _half(depth)
+        if half.nbytes > self.depth_store_bytes:
+            return False
+        self._stored.pop(photo, None)
+        self._stored[photo] = half
+        while sum(d.nbytes for d in self._stored.values()) > self.depth_store_bytes:
+            del self._stored[next(iter(self._stored))]
+        return True
+
     def _free_layers(self) -> list[int]:
         """The layers no photo holds, ascending."""
         return sorted(set(range(self.capacity)) - set(self._layer_of.values()))
 
     def _upload(self, photo: int, layer: int) -> None:
-        self._write(photo, layer, self._load_photo(photo), self._load_depth(photo))
+        rgb = self._load_photo(photo)
+        depth = self._stored.pop(photo, None)
+        if depth is None:
+            depth = self._load_depth(photo)
+        else:
+            self.depths_reused += 1
+        self._keep_depth(photo, self._write(photo, layer, rgb, depth))
 
-    def _write(self, photo: int, layer: int, rgb: np.ndarray, depth: np.ndarray) -> None:
+    def _write(self, photo: int, layer: int, rgb: np.ndarray, depth: np.ndarray
+               ) -> np.ndarray:
+        """Upload ``rgb`` and ``depth`` into ``layer``; returns the float16 depth written."""
         cam = self.cameras[photo]
         w, h = cam.intrinsics.size
         if rgb.shape[2] == 4:
@@ -118,18 +226,17 @@ class PhotoLayers:
             rgba = cv2.cvtColor(np.ascontiguousarray(rgb, dtype=np.uint8), cv2.COLOR_RGB2RGBA)
         self.photos.write(rgba, viewport=(0, 0, layer, w, h, 1))
         del rgba
-        # half floats: 0 (nothing) stays 0; a depth beyond 65 km becomes inf, which hides
-        # nothing (the shadow test is z > d (1 + rel) + abs)
-        with np.errstate(over="ignore"):
-            half = np.asarray(depth, np.float32).astype(np.float16)
+        half = _half(depth)
         self.depths.write(half, viewport=(0, 0, layer, w, h, 1))
         self.uploads += 1
+        return half
 
     def invalidate(self, photos) -> None:
         """Forget the layers of ``photos`` (their pose, hence their depth buffer, changed):
         the next ``ensure`` uploads them again."""
         for p in photos:
             self._layer_of.pop(int(p), None)
+            self._stored.pop(int(p), None)
 
     def nbytes(self) -> int:
         """Memory of the two array textures (RGBA8 + R16F per layer), bytes."""
@@ -140,6 +247,7 @@ class PhotoLayers:
         return len(set(self._layer_of) | photos) <= self.capacity
 
     def release(self) -> None:
+        self._stored.clear()
         self.photos.release()
         self.depths.release()
         self.gl.drop_released()

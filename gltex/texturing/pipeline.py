@@ -279,6 +279,7 @@ def _report(scene, seg, placed, rect_stats, gains, options, timings, cache, laye
             "coverage": s.coverage, "filled_texels": s.filled, "unseen_texels": s.unseen,
         } for p, s in zip(placed, rect_stats)],
         "photo_cache": {"hits": cache.hits, "misses": cache.misses},
-        "gpu_photo_layers": {"capacity": layers.capacity, "uploads": layers.uploads},
+        "gpu_photo_layers": {"capacity": layers.capacity, "uploads": layers.uploads,
+                             "depths_reused": layers.depths_reused},
         "timings_s": {k: round(v, 3) for k, v in timings.items()},
     }

@@ -18,7 +18,7 @@ from gltex.arrays import order_by
 from gltex.camera import Camera, gl_matrix_bytes
 from gltex.gl.context import GLContext, read_attachment
 from gltex.progress import ProgressFn, silent
-from gltex.texturing.layers import PhotoLayers
+from gltex.texturing.layers import PhotoLayers, lru_after
 from gltex.zbuffer.buffers import release_target
 
 MAX_SAMPLES = 8  # photos combined per texel at most
@@ -176,11 +176,14 @@ def resample_pages(gl: GLContext, layout: PageLayout, vertices: np.ndarray,
     tri_rel = (vertices[faces[layout.face]] - origin).astype(np.float32)  # (k, 3, 3)
     nrm = np.repeat(normals[layout.face][:, None, :], 3, axis=1).astype(np.float32)
     results = []
+    plan = _plan_batches([_cut_batches(np.flatnonzero(layout.page == k), layout.candidates,
+                                       capacity, layout.group)
+                          for k in range(len(layout.page_sizes))], layers)
     for page_index, (pw, ph) in enumerate(layout.page_sizes):
         fbo, attachments = _page_target(ctx, pw, ph)
         prog["page_size"].value = (float(pw), float(ph))
-        on_page = np.nonzero(layout.page == page_index)[0]
-        for batch, layer_of in _batches(on_page, layout.candidates, layers, layout.group):
+        for batch, needed in plan[page_index]:
+            layer_of = layers.ensure(needed)
             # making photos resident may render depth buffers: take the page back
             fbo.use()
             fbo.viewport = (0, 0, pw, ph)
@@ -311,7 +314,10 @@ def resample_texels(gl: GLContext, page_size: tuple[int, int], rects: TexelRects
     order = order_by(group, single)
     bounds = np.searchsorted(group[order], np.arange(len(group_candidates) + 1))
     used = np.flatnonzero(bounds[1:] > bounds[:-1])
-    for batch, layer_of in _batches(used, list(group_candidates), layers):
+    candidates = list(group_candidates)
+    for batch, needed in _plan_batches([_cut_batches(used, candidates, layers.capacity)],
+                                       layers)[0]:
+        layer_of = layers.ensure(needed)
         rows = np.concatenate([order[bounds[g]:bounds[g + 1]] for g in batch])
         packed = np.array([_pack_layers([layer_of[p] for p in group_candidates[g]])
                            for g in batch], np.uint32)
@@ -375,32 +381,60 @@ def _pack_layers(layers: list[int]) -> tuple[int, int]:
     return (b[0] | b[1] << 8 | b[2] << 16 | b[3] << 24, b[4] | b[5] << 8 | b[6] << 16 | b[7] << 24)
 
 
-def _batches(tris: np.ndarray, candidates: list[tuple[int, ...]], layers: PhotoLayers,
-             group: np.ndarray | None = None):
-    """Yield (triangle indices, photo -> layer) batches whose photos are all resident.
+Batch = tuple[np.ndarray, list[int]]  # (triangle or group indices, the photos they need)
 
-    Triangles are visited by group (façade: its photos fit the layers together), then by
-    candidate set, so that consecutive batches share photos and uploads stay few.
-    """
+
+def _cut_batches(tris: np.ndarray, candidates: list[tuple[int, ...]], capacity: int,
+                 group: np.ndarray | None = None) -> list[Batch]:
+    """``tris`` (indices into ``candidates``) cut into batches whose photos fit
+    ``capacity`` layers: visited by group (façade: its photos fit the layers together),
+    then by candidate set; a batch ends where the next set would overflow."""
     if tris.size == 0:
-        return
+        return []
     if group is None:
         order = sorted(tris.tolist(), key=lambda i: candidates[i])
     else:
         order = sorted(tris.tolist(), key=lambda i: (int(group[i]), candidates[i]))
+    batches: list[Batch] = []
     batch: list[int] = []
     needed: set[int] = set()
     for i in order:
         cand = set(candidates[i])
         if not cand:
             continue
-        if needed | cand != needed and len(needed | cand) > layers.capacity:
-            yield np.array(batch), layers.ensure(sorted(needed))
+        if needed | cand != needed and len(needed | cand) > capacity:
+            batches.append((np.array(batch), sorted(needed)))
             batch, needed = [], set()
         batch.append(i)
         needed |= cand
     if batch:
-        yield np.array(batch), layers.ensure(sorted(needed))
+        batches.append((np.array(batch), sorted(needed)))
+    return batches
+
+
+def _plan_batches(pages: list[list[Batch]], layers: PhotoLayers) -> list[list[Batch]]:
+    """Each page's batches in drawing order, and ``layers`` told that order (``expect``).
+
+    Pages are drawn in turn (one page target at a time); within a page the next batch is
+    the one needing the fewest photos that are not resident at that point (ties: the
+    earlier), residency predicted by ``lru_after`` from what is resident now. A photo
+    shared by façades far apart in the cut order is then uploaded once, not once per
+    façade. The order changes no texel: each triangle is drawn once, with its own
+    candidates in their own order.
+    """
+    resident = list(layers.resident())
+    planned = []
+    for batches in pages:
+        left, ordered = list(batches), []
+        while left:
+            held = set(resident)
+            k = min(range(len(left)), key=lambda j: sum(p not in held for p in left[j][1]))
+            batch = left.pop(k)
+            ordered.append(batch)
+            resident = lru_after(resident, batch[1], layers.capacity)
+        planned.append(ordered)
+    layers.expect([needed for ordered in planned for _, needed in ordered])
+    return planned
 
 
 def lens_range_r2(intrinsics) -> float:

@@ -57,7 +57,7 @@ from gltex.io.photos import PhotoCache
 from gltex.progress import ProgressFn, silent
 from gltex.scene import Scene
 from gltex.texturing.colour import ColourObservations, solve_gains
-from gltex.texturing.layers import PhotoLayers
+from gltex.texturing.layers import BYTES_PER_TEXEL, PhotoLayers
 from gltex.texturing.pipeline import (
     LayoutPlan, TextureOptions, TextureResult, _report, build_model, check_visibility,
     colour_observers, facade_index_of_faces, fill_pages, finish_report, layer_capacity,
@@ -332,7 +332,8 @@ class ResidentScene:
         if is_panoramic(cam):  # a panoramic line camera: its own renderer (gltex.panoramic)
             buf = panoramic_buffers(self._ensure_panoramic_renderer(), cam, len(self._faces))
             return resampling_depth(buf.depth, self._mask(i))
-        return resampling_depth(self._ensure_renderer().render(cam).depth, self._mask(i))
+        return resampling_depth(self._ensure_renderer().render(cam, with_labels=False).depth,
+                                self._mask(i))
 
     def _ensure_panoramic_renderer(self):
         if self._pano_renderer is None:
@@ -405,7 +406,8 @@ class ResidentScene:
     def _render_cameras(self, which: list[int], progress: ProgressFn) -> None:
         """Label buffers of ``which`` reduced to their per-camera products. The depth
         buffer rendered in the same pass goes straight into the camera's GPU photo layer
-        with its photo (``PhotoLayers.put``, while layers are free), so resampling does
+        with its photo (``PhotoLayers.put``, while layers are free), or else into the
+        layers' depth store while it has room (``PhotoLayers.keep``), so resampling does
         not render it again."""
         if not which:
             return
@@ -435,8 +437,11 @@ class ResidentScene:
             chunks[i] = ((tuple(obs.photo), tuple(obs.point), tuple(obs.rgb)),
                          (tuple(cobs.photo), tuple(cobs.point), tuple(cobs.rgb)))
             # the depth is already 0 where masked: resampling_depth grows that by a pixel,
-            # as _depth does for the layer
-            layers.put(i, self._layer_photo(i, rgb), resampling_depth(buf.depth, keep))
+            # as _depth does for the layer; with no layer free it may be kept in host
+            # memory for the photo's first upload (PhotoLayers.keep)
+            depth = resampling_depth(buf.depth, keep)
+            if not layers.put(i, self._layer_photo(i, rgb), depth):
+                layers.keep(i, depth)
         # the next photos decode on the thread pool while GL renders this one's buffers
         with Prefetch(self._photo, which, PREFETCH_PHOTOS) as photos:
             vis = compute_visibility(self.gl, self._vertices, self._faces, cams,
@@ -481,7 +486,8 @@ class ResidentScene:
     def _ensure_layers(self) -> PhotoLayers:
         if self._layers is None:
             self._layers = PhotoLayers(self.gl, self._cameras, self._capacity,
-                                       self._layer_photo, self._depth)
+                                       self._layer_photo, self._depth,
+                                       depth_store_bytes=self._depth_store_budget())
         return self._layers
 
     def _release_layers(self):
@@ -554,6 +560,8 @@ class ResidentScene:
         self._plan, self._rects, self._gains = plan, rects, gains
         self._changed.clear()
         self._cache.max_bytes = self._photo_cache_budget()
+        if self._layers is not None:
+            self._layers.depth_store_bytes = self._depth_store_budget()
         rect_stats = [rects[_rect_key(p)].stats for p in plan.placed]
         report = _report(self._scene, self._seg, plan.placed, rect_stats, gains, options,
                          timings, self._cache, layers)
@@ -750,13 +758,14 @@ class ResidentScene:
     def _layers_bytes(self) -> int:
         w = max(c.intrinsics.width for c in self._cameras)
         h = max(c.intrinsics.height for c in self._cameras)
-        return self._capacity * w * h * 8
+        return self._capacity * w * h * BYTES_PER_TEXEL
 
     def _keep_layers(self, plan: LayoutPlan) -> bool:
         pages = sum(w * h * 4 for w, h in plan.layout.page_sizes)
         return self._layers_bytes() + pages <= self.memory_budget_bytes // 2
 
-    def _photo_cache_budget(self) -> int:
+    def _host_cache_budget(self) -> int:
+        """Bytes of host memory for decoded photos and kept depth buffers together."""
         if not self.retain:
             if self._capacity >= len(self._cameras) and not self.options.detect_occluders:
                 return 0  # each photo goes to its GPU layer as visibility reads it (one kept)
@@ -764,6 +773,20 @@ class ResidentScene:
         held = sum(s.nbytes for s in self._rects.values()) + self._layers_bytes()
         left = max(0, self.memory_budget_bytes - held)
         return int(min(self.options.photo_budget_bytes // 4, left // 2))
+
+    def _photo_cache_budget(self) -> int:
+        """The decoded photos' share of ``_host_cache_budget``: all of it, or a quarter
+        when photos outnumber the layers (then re-uploads happen, and a kept depth
+        buffer saves its render, about 8x a decode's time for 2/3 of a photo's bytes)."""
+        budget = self._host_cache_budget()
+        return budget // 4 if self._capacity < len(self._cameras) else budget
+
+    def _depth_store_budget(self) -> int:
+        """The kept depth buffers' share of ``_host_cache_budget`` (PhotoLayers'
+        ``depth_store_bytes``): three quarters when photos outnumber the layers, else 0."""
+        if self._capacity >= len(self._cameras):
+            return 0
+        return self._host_cache_budget() - self._photo_cache_budget()
 
     def _renderer_bytes(self) -> int:
         r = self._renderer
