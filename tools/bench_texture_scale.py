@@ -428,7 +428,8 @@ def print_table(rows: list[dict]) -> None:
         pc, gl = r["photo_cache"], r["gpu_photo_layers"]
         peaks = ", ".join(f"{k} {v / GB:.2f}" for k, v in r["stage_peak_rss"].items())
         print(f"  {r['label']}: cache {pc['hits']} hits / {pc['misses']} misses (decodes); "
-              f"layers capacity {gl['capacity']}, uploads {gl['uploads']}; budget "
+              f"layers capacity {gl['capacity']}, uploads {gl['uploads']} "
+              f"({gl.get('depths_reused', 0)} of them from kept depths); budget "
               f"{r['photo_budget_bytes'] / 1e9:.1f} GB each; {r['n_facades']} facades, "
               f"{r['n_pages']} pages {r['texels'] / 1e6:.1f} Mtexels, coverage "
               f"{r['coverage_seen']:.1%}, {r['faces_untextured']} faces untextured; "
