@@ -32,9 +32,22 @@ def _layers(gl, n, capacity, calls, depth_store_bytes=0):
 
     def depth(i):
         calls.append(("depth", i))
-        return np.full((h, w), 1.0 + i, np.float32)
+        return _depth(i)
 
     return PhotoLayers(gl, cams, capacity, photo, depth, depth_store_bytes=depth_store_bytes)
+
+
+def _depth(i):
+    """Photo i's depth buffer: noise (so that it does not compress away) around 1 + i m."""
+    w, h = SIZE
+    return (1.0 + i + 0.4 * np.random.default_rng(i).random((h, w))).astype(np.float32)
+
+
+def _packed_size(n):
+    """The most bytes one of the n photos' depth buffers takes in the store."""
+    from gltex.texturing.layers import _half, _pack
+
+    return max(len(_pack(_half(_depth(i)))) for i in range(n))
 
 
 def _sequence(rng, n, capacity, steps):
@@ -69,7 +82,7 @@ def test_kept_depths_skip_renders(gl, store_depths):
     rng = np.random.default_rng(5)
     seq = _sequence(rng, 8, 3, 40)
     calls: list = []
-    layers = _layers(gl, 8, 3, calls, depth_store_bytes=store_depths * w * h * 2)
+    layers = _layers(gl, 8, 3, calls, depth_store_bytes=store_depths * _packed_size(8))
     try:
         layers.expect(seq)
         for photos in seq:
@@ -77,7 +90,7 @@ def test_kept_depths_skip_renders(gl, store_depths):
             for p, layer in layer_of.items():  # what the layer holds is p's depth
                 raw = layers.depths.read()
                 d = np.frombuffer(raw, np.float16).reshape(layers.capacity, h, w)[layer]
-                assert (d == np.float16(1.0 + p)).all()
+                assert (d == _depth(p).astype(np.float16)).all()
         depth_loads = sum(1 for kind, _ in calls if kind == "depth")
         photo_loads = sum(1 for kind, _ in calls if kind == "photo")
         assert photo_loads == layers.uploads
@@ -147,7 +160,8 @@ def test_page_independent_of_layer_count(gl):
     layout = PageLayout([page], np.arange(k), np.zeros(k, np.int32), texel, candidates,
                         primary, group=rng.integers(0, 5, k))
     pages = {}
-    for capacity, store in ((8, 0), (3, 0), (3, 2 * 64 * 48 * 2)):
+    two = 2 * 64 * 48 * 2 // 4  # about two of these depth buffers, compressed
+    for capacity, store in ((8, 0), (3, 0), (3, two)):
         layers = PhotoLayers(gl, cams, capacity, lambda i: photos[i], lambda i: depths[i],
                              depth_store_bytes=store)
         try:
@@ -160,12 +174,12 @@ def test_page_independent_of_layer_count(gl):
     full, full_uploads, _ = pages[8, 0]
     assert full_uploads == 8
     assert (full.color[..., 3] == 255).sum() > 0.5 * page[0] * page[1]  # the wall is seen
-    for key in ((3, 0), (3, 2 * 64 * 48 * 2)):
+    for key in ((3, 0), (3, two)):
         out, uploads, reused = pages[key]
         assert uploads > 8
         assert np.array_equal(out.color, full.color)
         assert np.array_equal(out.info, full.info)
-    assert pages[3, 2 * 64 * 48 * 2][2] > 0  # kept depths were used
+    assert pages[3, two][2] > 0  # kept depths were used
 
 
 def test_depth_kept_before_planning(gl):
@@ -174,20 +188,39 @@ def test_depth_kept_before_planning(gl):
     drops those no expected call uploads."""
     w, h = SIZE
     calls: list = []
-    layers = _layers(gl, 6, 2, calls, depth_store_bytes=3 * w * h * 2)
+    layers = _layers(gl, 6, 2, calls, depth_store_bytes=3 * _packed_size(6))
     try:
-        assert layers.put(0, np.zeros((h, w, 3), np.uint8), np.full((h, w), 1.0, np.float32))
-        assert layers.put(1, np.zeros((h, w, 3), np.uint8), np.full((h, w), 2.0, np.float32))
-        assert not layers.keep(1, np.zeros((h, w), np.float32))  # resident: nothing kept
+        assert layers.put(0, np.zeros((h, w, 3), np.uint8), _depth(0))
+        assert layers.put(1, np.zeros((h, w, 3), np.uint8), _depth(1))
+        assert not layers.keep(1, _depth(1))  # resident: nothing kept
         for p in (2, 3, 4, 5):  # 2 is dropped: the budget holds the latest three
-            assert layers.keep(p, np.full((h, w), 1.0 + p, np.float32))
+            assert layers.keep(p, _depth(p))
         layers.expect([[0, 3], [4, 5], [2, 1]])
         assert sorted(layers._stored) == [3, 4, 5]
         for photos in ([0, 3], [4, 5], [2, 1]):
             for p, layer in layers.ensure(photos).items():
                 d = np.frombuffer(layers.depths.read(), np.float16)
-                assert (d.reshape(2, h, w)[layer] == np.float16(1.0 + p)).all()
+                assert (d.reshape(2, h, w)[layer] == _depth(p).astype(np.float16)).all()
         assert [i for kind, i in calls if kind == "depth"] == [2, 1]
         assert layers.depths_reused == 3
+    finally:
+        layers.release()
+
+
+def test_put_depth_serves_upload_after_eviction(gl):
+    """A photo put by the visibility pass, evicted, then needed again takes the depth it
+    was put with: its depth is rendered once."""
+    w, h = SIZE
+    calls: list = []
+    layers = _layers(gl, 3, 1, calls, depth_store_bytes=10 * _packed_size(3))
+    try:
+        assert layers.put(0, np.zeros((h, w, 3), np.uint8), _depth(0))
+        layers.expect([[1], [0], [2]])
+        for photos in ([1], [0], [2]):
+            layer, = layers.ensure(photos).values()
+            d = np.frombuffer(layers.depths.read(), np.float16).reshape(h, w)
+            assert (d == _depth(photos[0]).astype(np.float16)).all()
+        assert [i for kind, i in calls if kind == "depth"] == [1, 2]
+        assert not layers._stored
     finally:
         layers.release()

@@ -14,12 +14,14 @@ upload (about 0.8 s of llvmpipe for 12 MP, against 0.1 s to decode the photo). A
 knows the order in which it will need photos says so (``expect``; ``lru_after`` predicts
 which photos each step leaves resident, so the order can be planned without uploading).
 Then, with ``depth_store_bytes``, the half-float depth buffers of uploaded photos that a
-coming step will upload again are kept in host memory, those uploaded soonest first
-(Belady's rule), so that their next upload skips the render.
+coming step will upload again are kept in host memory, compressed (``_pack``), those
+uploaded soonest first (Belady's rule), so that their next upload skips the render; the
+visibility pass's depths of photos that found no free layer are kept there too (``keep``).
 """
 
 from __future__ import annotations
 
+import zlib
 from collections import OrderedDict
 from typing import Callable, Sequence
 
@@ -46,6 +48,13 @@ def _half(depth: np.ndarray) -> np.ndarray:
     65 km becomes inf, which hides nothing (the shadow test is z > d (1 + rel) + abs)."""
     with np.errstate(over="ignore"):
         return np.asarray(depth).astype(np.float16, copy=False)
+
+
+def _pack(half: np.ndarray) -> bytes:
+    """A float16 depth buffer compressed for keeping (zlib level 1: lossless, 10-13x on
+    Sceaux's 6 MP depth buffers in 0.05 s, 26-28x on the scale benchmark's 12 MP ones in
+    0.07 s, 0.02-0.04 s to expand; a render costs 0.3-0.8 s)."""
+    return zlib.compress(np.ascontiguousarray(half).tobytes(), 1)
 
 
 def lru_after(resident: Sequence[int], photos: Sequence[int], capacity: int) -> list[int]:
@@ -97,7 +106,7 @@ class PhotoLayers:
         self._layer_of: OrderedDict[int, int] = OrderedDict()  # photo -> layer, LRU order
         self.uploads = 0
         self.depth_store_bytes = int(depth_store_bytes)
-        self._stored: dict[int, np.ndarray] = {}  # photo -> float16 depth (expected again)
+        self._stored: dict[int, bytes] = {}  # photo -> its float16 depth, _pack'ed
         self.depths_reused = 0
         # (photos asked for, photos it will upload) of each coming ensure() call (expect)
         self._future: list[tuple[set[int], set[int]]] = []
@@ -158,9 +167,13 @@ class PhotoLayers:
         rule)."""
         if self.depth_store_bytes <= 0 or self._next_use(photo) == len(self._future):
             return
-        self._stored[photo] = half
-        while sum(d.nbytes for d in self._stored.values()) > self.depth_store_bytes:
+        self._stored[photo] = _pack(half)
+        while self.stored_bytes() > self.depth_store_bytes:
             del self._stored[max(self._stored, key=self._next_use)]
+
+    def stored_bytes(self) -> int:
+        """Host memory of the kept depth buffers (compressed), bytes."""
+        return sum(len(b) for b in self._stored.values())
 
     def _forget_unexpected(self) -> None:
         """Drop kept depths that no expected call will upload."""
@@ -171,8 +184,9 @@ class PhotoLayers:
         """Upload ``photo`` from what the caller already has (its photo as ``load_photo``
         gives it, its depth buffer as ``load_depth`` does) into a free layer, so that
         ``ensure`` need not load it: e.g. the depth the visibility pass rendered, so no
-        photo's depth is rendered twice. False (nothing done) when no layer is free; a
-        resident photo is uploaded again into its own layer."""
+        photo's depth is rendered twice (before any ``expect``, the depth is also held as
+        ``keep`` holds one, for an upload after an eviction). False (nothing done) when no
+        layer is free; a resident photo is uploaded again into its own layer."""
         photo = int(photo)
         layer = self._layer_of.get(photo)
         if layer is None:
@@ -180,9 +194,11 @@ class PhotoLayers:
             if not free:
                 return False
             layer = free[0]
-        self._write(photo, layer, rgb, depth)
+        half = self._write(photo, layer, rgb, depth)
         self._layer_of[photo] = layer
         self._layer_of.move_to_end(photo)
+        if not self._future:  # before a pass plans its order: it may be evicted, then needed
+            self._hold(photo, half)
         return True
 
     def keep(self, photo: int, depth: np.ndarray) -> bool:
@@ -191,14 +207,20 @@ class PhotoLayers:
         no free layer. Within ``depth_store_bytes`` the latest kept win; a later
         ``expect`` drops the ones no expected call uploads. True when kept."""
         photo = int(photo)
-        if photo in self._layer_of or self.depth_store_bytes <= 0:
+        if photo in self._layer_of:
             return False
-        half = _half(depth)
-        if half.nbytes > self.depth_store_bytes:
+        return self._hold(photo, _half(depth))
+
+    def _hold(self, photo: int, half: np.ndarray) -> bool:
+        """Keep a depth before the order is known (``keep``, ``put``): the latest held win."""
+        if self.depth_store_bytes <= 0:
+            return False
+        packed = _pack(half)
+        if len(packed) > self.depth_store_bytes:
             return False
         self._stored.pop(photo, None)
-        self._stored[photo] = half
-        while sum(d.nbytes for d in self._stored.values()) > self.depth_store_bytes:
+        self._stored[photo] = packed
+        while self.stored_bytes() > self.depth_store_bytes:
             del self._stored[next(iter(self._stored))]
         return True
 
@@ -208,10 +230,12 @@ class PhotoLayers:
 
     def _upload(self, photo: int, layer: int) -> None:
         rgb = self._load_photo(photo)
-        depth = self._stored.pop(photo, None)
-        if depth is None:
+        packed = self._stored.pop(photo, None)
+        if packed is None:
             depth = self._load_depth(photo)
         else:
+            w, h = self.cameras[photo].intrinsics.size
+            depth = np.frombuffer(zlib.decompress(packed), np.float16).reshape(h, w)
             self.depths_reused += 1
         self._keep_depth(photo, self._write(photo, layer, rgb, depth))
 
