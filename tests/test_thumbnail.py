@@ -1,4 +1,5 @@
-"""Thumbnails: gltex's .glb read back by trimesh and drawn by pyrender (EGL, flat).
+"""Thumbnails: gltex's .glb read back by trimesh and drawn by pyrender (EGL, flat), and the
+in-memory model drawn by gltex's renderer (write_outputs' thumbnail) against it.
 
 References: cv2.projectPoints of known 3D points with the thumbnail camera (where each
 texture colour must land), the shoelace area and centroid of a projected quad (its
@@ -338,8 +339,12 @@ def test_pyrender_first_then_gltex_gl_in_a_fresh_process(tmp_path):
 
 
 def test_write_outputs_thumbnail_is_the_exported_glb(tmp_path):
-    """write_outputs renders model_thumbnail.png from the model.glb it wrote (framing the
-    building with the caller's up direction) and writes it atomically (no temporary left)."""
+    """write_outputs draws model_thumbnail.png from the in-memory model (gltex's renderer,
+    framing the building with the caller's up direction) and writes it atomically (no
+    temporary left); pyrender's render of the model.glb it wrote, read back by trimesh, is
+    the same picture but at edges: 98.9 % of the pixels within 2 levels (measured; 99.7 %
+    at 512 px), and every pixel further off within a pixel of an edge of pyrender's
+    picture (2 x 2 supersampling against pyrender's 4x multisampling)."""
     from PIL import Image
 
     from gltex.texturing.output import write_outputs
@@ -350,6 +355,11 @@ def test_write_outputs_thumbnail_is_the_exported_glb(tmp_path):
                           thumbnail_size=128, up=(0.0, 0.0, 1.0))
     png = np.asarray(Image.open(paths["thumbnail"]).convert("RGB"))
     assert png.shape == (96, 128, 3)
-    assert np.array_equal(png, render_thumbnail(paths["glb"], size=128))
+    reference = render_thumbnail(paths["glb"], size=128, up=(0.0, 0.0, 1.0))
+    diff = np.abs(png.astype(int) - reference.astype(int)).max(-1)
+    assert np.mean(diff <= 2) >= 0.985
+    gradient = cv2.morphologyEx(reference, cv2.MORPH_GRADIENT, np.ones((3, 3), np.uint8))
+    edges = cv2.dilate((gradient.max(-1) > 16).astype(np.uint8), np.ones((3, 3), np.uint8))
+    assert not ((diff > 2) & (edges == 0)).any()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["model.glb", "model.json",
                                                          "model_thumbnail.png"]

@@ -1,7 +1,8 @@
 """Write a texturing result: model files, the sidecar JSON and a thumbnail.
 
-``model.glb`` is always written; other formats on request. The thumbnail is rendered from
-the written ``model.glb`` (read back and drawn by pyrender, gltex.thumbnail). Every file is
+``model.glb`` is always written; other formats on request. The thumbnail is the model as
+its glb shows it, drawn by gltex's renderer (``gltex.thumbnail.render_model_thumbnail``;
+pyrender's render of the glb agrees but at edge pixels). Every file is
 written atomically (``gltex.export.atomic``); the sidecar ``model.json`` is written last, so
 its presence means the whole set is complete.
 """
@@ -28,7 +29,8 @@ def write_outputs(result: TextureResult, out_dir: str | Path, formats: Sequence[
 
     ``thumbnail_size``: width in pixels of ``<basename>_thumbnail.png`` (None or 0: none),
     framed with ``up`` the world's up direction (the caller's; default +Z). ``gl``: the
-    GLContext whose EGL device the thumbnail is rendered on (default: $GLTEX_EGL_DEVICE, else 0).
+    GLContext the thumbnail is rendered in (default: the process context, on $GLTEX_EGL_DEVICE,
+    else device 0).
     """
     out_dir = Path(out_dir)
     formats = list(dict.fromkeys(["glb", *[f.lower() for f in formats]]))
@@ -39,12 +41,12 @@ def write_outputs(result: TextureResult, out_dir: str | Path, formats: Sequence[
             paths.update(export_model(result.model, out_dir, [fmt], basename=basename))
             progress("export", i + 1, len(formats) + 1)
     if thumbnail_size:
-        from gltex.thumbnail import write_thumbnail
+        from gltex.thumbnail import write_model_thumbnail
 
         with single_threaded_blas():
-            paths["thumbnail"] = write_thumbnail(
-                paths["glb"], out_dir / f"{basename}_thumbnail.png", size=thumbnail_size,
-                up=up, device_index=getattr(gl, "device_index", None))
+            paths["thumbnail"] = write_model_thumbnail(
+                result.model, out_dir / f"{basename}_thumbnail.png", gl=gl,
+                size=thumbnail_size, up=up)
     progress("export", len(formats) + 1, len(formats) + 1)
     report = dict(result.report)
     report.setdefault("timings_s", {})["export_s"] = round(time.perf_counter() - t0, 3)
