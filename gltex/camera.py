@@ -324,11 +324,28 @@ def rotation_from_quaternion(qvec) -> np.ndarray:
 
 
 def quaternion_from_rotation(R: np.ndarray) -> np.ndarray:
-    """(3, 3) rotation -> unit quaternion (qw, qx, qy, qz) with qw >= 0."""
-    from scipy.spatial.transform import Rotation
+    """(3, 3) rotation -> unit quaternion (qw, qx, qy, qz) with qw >= 0.
 
-    x, y, z, w = Rotation.from_matrix(np.asarray(R, dtype=np.float64)).as_quat()
-    q = np.array([w, x, y, z])
+    Shepperd's method: the square root is taken of the largest of 1 + trace and the
+    1 + 2 R_ii - trace, so it never divides by a small number (exact to rounding near
+    180 degrees too). Written here rather than through scipy's Rotation, whose import
+    (scipy.spatial, 0.1 s) would be the only one a texturing run makes for it."""
+    m = np.asarray(R, dtype=np.float64).reshape(3, 3)
+    trace = m[0, 0] + m[1, 1] + m[2, 2]
+    k = int(np.argmax([trace, m[0, 0], m[1, 1], m[2, 2]]))
+    if k == 0:
+        s = 2.0 * np.sqrt(1.0 + trace)
+        q = [s / 4, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s]
+    elif k == 1:
+        s = 2.0 * np.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+        q = [(m[2, 1] - m[1, 2]) / s, s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s]
+    elif k == 2:
+        s = 2.0 * np.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+        q = [(m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s]
+    else:
+        s = 2.0 * np.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+        q = [(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4]
+    q = np.array(q) / np.linalg.norm(q)
     return -q if q[0] < 0 else q
 
 

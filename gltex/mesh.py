@@ -472,38 +472,10 @@ def _read_off(path: Path):
 
 
 def _read_ply(path: Path):
-    """ASCII or binary PLY through trimesh's parser, using its raw elements (file order)."""
-    from trimesh.exchange.ply import load_ply
+    """ASCII or binary PLY (gltex.io.ply): vertices and polygons in file order."""
+    from gltex.io.ply import read_ply
 
-    try:
-        with open(path, "rb") as f:
-            kwargs = load_ply(f, fix_texture=False, skip_materials=True)
-    except MemoryError:
-        raise
-    except Exception as exc:  # trimesh raises many kinds on corrupt files; re-raised with the path
-        hint = "" if "length" not in str(exc) else (
-            " (truncated, or a binary PLY that mixes polygon sizes, which trimesh's reader "
-            "does not support: save it as triangles or as ASCII)")
-        raise InputError(f"cannot read PLY file: {exc}{hint}", path) from exc
-    raw = kwargs.get("metadata", {}).get("_ply_raw")
-    if raw is None:
-        raise RuntimeError("trimesh's PLY loader no longer exposes _ply_raw: update gltex.mesh")
-    vert, face = raw.get("vertex"), raw.get("face")
-    if vert is None or not vert["length"]:
-        raise InputError("PLY file has no vertices", path)
-    if face is None or not face["length"]:
-        raise InputError("mesh has no faces (PLY without a face element)", path)
-    vertices = np.column_stack([np.asarray(vert["data"][c], np.float64) for c in "xyz"])
-    data = face["data"]
-    names = data.dtype.names if isinstance(data, np.ndarray) else tuple(data)
-    name = next((n for n in ("vertex_indices", "vertex_index") if n in names), None)
-    if name is None:
-        raise InputError(f"PLY face element has no vertex_indices property ({names})", path)
-    col = data[name]
-    if getattr(col, "dtype", None) is not None and col.dtype.names:
-        col = col["f1"]
-    polygons = list(col) if col.dtype == object else np.asarray(col).astype(np.int64)
-    return vertices, polygons
+    return read_ply(path)
 
 
 def _ply_ascii_lines(path: Path):

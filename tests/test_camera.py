@@ -130,6 +130,27 @@ def test_center_and_quaternion_against_scipy():
     np.testing.assert_allclose(pose.transform(pose.center[None]), 0, atol=1e-12)
 
 
+def test_quaternion_from_rotation_against_scipy():
+    """Shepperd's method against scipy's Rotation on random rotations and on the ones near
+    180 degrees about each axis (where 1 + trace vanishes), sign convention qw >= 0."""
+    from gltex.camera import quaternion_from_rotation
+
+    rng = np.random.default_rng(4)
+    mats = list(Rotation.random(300, random_state=5).as_matrix())
+    for axis in np.eye(3):
+        for angle in (np.pi, np.pi - 1e-9, np.pi - 1e-3):
+            mats.append(Rotation.from_rotvec(axis * angle).as_matrix())
+    mats += [np.eye(3), Rotation.from_rotvec(rng.normal(size=3) * 1e-9).as_matrix()]
+    for R in mats:
+        x, y, z, w = Rotation.from_matrix(R).as_quat()
+        ref = np.array([w, x, y, z]) * (1.0 if w >= 0 else -1.0)
+        q = quaternion_from_rotation(R)
+        if abs(ref[0]) < 1e-12:  # qw = 0: q and -q are the same rotation
+            ref = ref * np.sign(ref @ q)
+        np.testing.assert_allclose(q, ref, atol=2e-15)
+        assert q[0] >= 0
+
+
 def test_look_at_frame():
     pose = Pose.look_at([10, 0, 1.5], [0, 0, 1.5])
     # looking along -X with Z up: camera x (right) is world +Y, camera y (down) is -Z

@@ -82,11 +82,15 @@ def test_ply_binary_double_keeps_survey_coordinates_exactly(tmp_path):
     np.testing.assert_array_equal(mesh.faces, TRIS_OUT)
 
 
-def test_ply_binary_with_mixed_polygons_is_refused_clearly(tmp_path):
+def test_ply_binary_with_mixed_polygons_loads_as_the_off_file_does(tmp_path):
+    """A binary PLY mixing triangles and a quad (read face by face; trimesh's reader
+    refuses it) gives the triangles, order and file faces the OFF file below does."""
     p = tmp_path / "mixed.ply"
     p.write_bytes(binary_ply(VERTS, [[2, 3, 1], [1, 0, 5, 3], [0, 5, 3]], coord="float"))
-    with pytest.raises(InputError, match=r"mixed\.ply.*mixes polygon sizes"):
-        load_mesh(p)
+    mesh, report = load_mesh(p)
+    np.testing.assert_array_equal(mesh.vertices, VERTS.astype(np.float32))
+    np.testing.assert_array_equal(mesh.faces, TRIS_OUT)
+    np.testing.assert_array_equal(report.file_face, FILE_FACE)
 
 
 def test_off_order_kept_with_comments_and_colours(tmp_path):
