@@ -326,26 +326,31 @@ def rotation_from_quaternion(qvec) -> np.ndarray:
 def quaternion_from_rotation(R: np.ndarray) -> np.ndarray:
     """(3, 3) rotation -> unit quaternion (qw, qx, qy, qz) with qw >= 0.
 
-    Shepperd's method: the square root is taken of the largest of 1 + trace and the
-    1 + 2 R_ii - trace, so it never divides by a small number (exact to rounding near
-    180 degrees too). Written here rather than through scipy's Rotation, whose import
-    (scipy.spatial, 0.1 s) would be the only one a texturing run makes for it."""
+    The method and arithmetic of scipy's ``Rotation.from_matrix`` (so that written poses
+    stay bitwise as they were; a tie-point-only adjustment is ill-conditioned enough to
+    turn rounding-level differences into micrometres): a matrix whose Gram matrix is not
+    the identity to ``np.isclose(atol=1e-12)`` is first replaced by its nearest rotation
+    (the polar factor U V^T), then Markley's formula takes the largest of the diagonal
+    and the trace, so it never divides by a small number. Written here so that a
+    texturing run does not import scipy.spatial (0.1 s) for the glb's root rotation."""
     m = np.asarray(R, dtype=np.float64).reshape(3, 3)
+    if not np.isclose(m @ m.T, np.eye(3), atol=1e-12).all():
+        U, _, Vt = np.linalg.svd(m, full_matrices=False)
+        m = U @ Vt
     trace = m[0, 0] + m[1, 1] + m[2, 2]
-    k = int(np.argmax([trace, m[0, 0], m[1, 1], m[2, 2]]))
-    if k == 0:
-        s = 2.0 * np.sqrt(1.0 + trace)
-        q = [s / 4, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s]
-    elif k == 1:
-        s = 2.0 * np.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-        q = [(m[2, 1] - m[1, 2]) / s, s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s]
-    elif k == 2:
-        s = 2.0 * np.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-        q = [(m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s]
+    choice = int(np.argmax([m[0, 0], m[1, 1], m[2, 2], trace]))
+    q = np.empty(4)  # x, y, z, w
+    if choice == 3:
+        q[:] = (m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1], 1 + trace)
     else:
-        s = 2.0 * np.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-        q = [(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4]
-    q = np.array(q) / np.linalg.norm(q)
+        i = choice
+        j, k = (i + 1) % 3, (i + 2) % 3
+        q[i] = 1 - trace + 2 * m[i, i]
+        q[j] = m[j, i] + m[i, j]
+        q[k] = m[k, i] + m[i, k]
+        q[3] = m[k, j] - m[j, k]
+    q /= np.sqrt(q @ q)
+    q = np.array([q[3], q[0], q[1], q[2]])
     return -q if q[0] < 0 else q
 
 

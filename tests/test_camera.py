@@ -131,8 +131,11 @@ def test_center_and_quaternion_against_scipy():
 
 
 def test_quaternion_from_rotation_against_scipy():
-    """Shepperd's method against scipy's Rotation on random rotations and on the ones near
-    180 degrees about each axis (where 1 + trace vanishes), sign convention qw >= 0."""
+    """Markley's formula after scipy's orthogonalisation rule gives scipy's Rotation's
+    quaternions bit for bit (sign convention qw >= 0): random rotations, the ones near
+    180 degrees about each axis (where 1 + trace vanishes), and matrices off orthonormal
+    by 1e-13 to 1e-6 (rounding of composed transforms), on both sides of scipy's 1e-12
+    tolerance."""
     from gltex.camera import quaternion_from_rotation
 
     rng = np.random.default_rng(4)
@@ -141,13 +144,15 @@ def test_quaternion_from_rotation_against_scipy():
         for angle in (np.pi, np.pi - 1e-9, np.pi - 1e-3):
             mats.append(Rotation.from_rotvec(axis * angle).as_matrix())
     mats += [np.eye(3), Rotation.from_rotvec(rng.normal(size=3) * 1e-9).as_matrix()]
+    mats += [R + eps * rng.normal(size=(3, 3)) for R in mats[:40]
+             for eps in (1e-13, 1e-12, 1e-9, 1e-6)]
     for R in mats:
         x, y, z, w = Rotation.from_matrix(R).as_quat()
         ref = np.array([w, x, y, z]) * (1.0 if w >= 0 else -1.0)
         q = quaternion_from_rotation(R)
         if abs(ref[0]) < 1e-12:  # qw = 0: q and -q are the same rotation
             ref = ref * np.sign(ref @ q)
-        np.testing.assert_allclose(q, ref, atol=2e-15)
+        np.testing.assert_array_equal(q, ref)
         assert q[0] >= 0
 
 
