@@ -6,7 +6,7 @@ used by the service's thumbnail job and previews of any .glb. ``render_model_thu
 draws the in-memory model with gltex's own renderer (``gltex.render.textured``), for the
 thumbnail every texturing run writes (``write_model_thumbnail``, from
 ``gltex.texturing.output``): it skips pyrender's imports, decoding the pages again and a
-second GL context (1.3 s -> 0.2-0.4 s on Sceaux). The two agree but at edge pixels
+second GL context (1.23 s -> 0.19-0.37 s on Sceaux). The two agree but at edge pixels
 (``tests/test_thumbnail.py``).
 
 Up
@@ -131,8 +131,9 @@ def thumbnail_size(width: int) -> tuple[int, int]:
 
 def default_camera(model, width: int, *, up=None, azimuth_deg: float = -35.0,
                    elevation_deg: float = 25.0) -> Camera:
-    """The three-quarter view framing ``focus_points`` of a ``PreviewModel`` (``up``: the
-    caller's up direction, default the one the glb states)."""
+    """The three-quarter view framing ``focus_points`` of a ``PreviewModel`` or a
+    ``TexturedModel`` (``up``: the caller's up direction, default the model's, which its
+    glb states)."""
     up = model.up if up is None else up
     return three_quarter_camera(focus_points(model.triangles, up), thumbnail_size(width), up=up,
                                 azimuth_deg=azimuth_deg, elevation_deg=elevation_deg)
@@ -192,17 +193,15 @@ def render_model_thumbnail(model, camera: Camera | None = None, *, gl=None, size
     BACKGROUND; flat, textures trilinear as pyrender samples them; antialiased by 2 x 2
     supersampling where pyrender uses 4x multisampling, so only edge pixels differ
     (tests/test_thumbnail.py measures it). It skips pyrender's and PyOpenGL's imports,
-    decoding the PNG pages and a second GL context: 1.3 s -> 0.1-0.2 s on Sceaux.
+    decoding the PNG pages and a second GL context: 1.23 s -> 0.19-0.37 s on Sceaux.
     """
     from gltex.export.gltf import UNTEXTURED_COLOR
     from gltex.gl import get_context
     from gltex.render.textured import TexturedScene
 
     gl = gl or get_context()
-    up = np.asarray(model.up if up is None else up, np.float64)
     if camera is None:
-        camera = three_quarter_camera(focus_points(model.vertices[model.faces], up),
-                                      thumbnail_size(size), up=up)
+        camera = default_camera(model, size, up=up)
     limit = 2 * max(camera.intrinsics.width, camera.intrinsics.height)
     textures = [_opaque_preview(t, limit)[..., :3] for t in model.textures]
     origin = np.asarray(model.origin, np.float64)
@@ -222,16 +221,6 @@ def write_model_thumbnail(model, png_path: str | Path, *, gl=None, size: int = 5
     from gltex.io.atomic import atomic_write_bytes
 
     rgb = render_model_thumbnail(model, gl=gl, size=size, up=up)
-    return atomic_write_bytes(png_path, encode_rgb_png(rgb))
-
-
-def write_thumbnail(glb_path: str | Path, png_path: str | Path, *, size: int = 512, up=None,
-                    camera: Camera | None = None, device_index: int | None = None) -> Path:
-    """Render the thumbnail of the .glb at ``glb_path`` and write it, atomically, as an RGB
-    PNG at ``png_path``; returns ``png_path``."""
-    from gltex.io.atomic import atomic_write_bytes
-
-    rgb = render_thumbnail(glb_path, camera, size=size, up=up, device_index=device_index)
     return atomic_write_bytes(png_path, encode_rgb_png(rgb))
 
 

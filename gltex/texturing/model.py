@@ -71,3 +71,9 @@ class TexturedModel:
     @property
     def n_faces(self) -> int:
         return int(self.faces.shape[0])
+
+    @property
+    def triangles(self) -> np.ndarray:
+        """(m, 3, 3) float64 world coordinates of every triangle's corners (as
+        ``gltex.render.preview.PreviewModel.triangles``, which thumbnails frame)."""
+        return self.vertices[self.faces]
