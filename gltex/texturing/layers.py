@@ -122,16 +122,16 @@ class PhotoLayers:
             raise GltexError(f"{len(photos)} photos needed at once, capacity {self.capacity}")
         if self._future and self._future[0][0] == set(photos):
             self._future.pop(0)
+        after = lru_after(list(self._layer_of), photos, self.capacity)
+        kept = set(after)
+        # free layers first (ascending), then those of the evicted, least recently used first
+        spare = self._free_layers() + [self._layer_of.pop(q) for q in list(self._layer_of)
+                                       if q not in kept]
         for p in photos:
             if p in self._layer_of:
                 self._layer_of.move_to_end(p)
-        missing = [p for p in photos if p not in self._layer_of]
-        free = self._free_layers()
-        for p in missing:
-            if free:
-                layer = free.pop(0)
-            else:
-                layer = self._layer_of.pop(self._victim(set(photos)))
+        for p in after[len(self._layer_of):]:  # the missing ones, in the order asked
+            layer = spare.pop(0)
             self._upload(p, layer)
             self._layer_of[p] = layer
         self._forget_unexpected()
@@ -155,11 +155,6 @@ class PhotoLayers:
         (len: none)."""
         return next((k for k, (_, up) in enumerate(self._future) if photo in up),
                     len(self._future))
-
-    def _victim(self, asked: set[int]) -> int:
-        """The photo to evict: the least recently used one not asked for (as
-        ``lru_after`` predicts)."""
-        return next(q for q in self._layer_of if q not in asked)
 
     def _keep_depth(self, photo: int, half: np.ndarray) -> None:
         """Keep ``photo``'s float16 depth if an expected call will upload it again, within
