@@ -53,6 +53,11 @@ class Element:
         return all(isinstance(t, str) for _, t in self.properties)
 
 
+def _bad(problem: str, path: Path) -> InputError:
+    """The error of a file this reader cannot read: "cannot read PLY file: <problem>"."""
+    return InputError(f"cannot read PLY file: {problem}", path)
+
+
 def read_ply(path) -> tuple[np.ndarray, np.ndarray | list]:
     """(vertices (n, 3) float64 in file order, polygons) of a PLY mesh: polygons an (m, k)
     int64 array when every face has k corners, else a list of int sequences."""
@@ -86,10 +91,10 @@ def read_ply(path) -> tuple[np.ndarray, np.ndarray | list]:
 def _header(data: bytes, path: Path):
     """(format, elements, offset of the body, number of header lines)."""
     if not data.startswith(b"ply"):
-        raise InputError("cannot read PLY file: not a PLY file (it does not start with 'ply')", path)
+        raise _bad("not a PLY file (it does not start with 'ply')", path)
     end = data.find(b"end_header")
     if end < 0:
-        raise InputError("cannot read PLY file: PLY header has no end_header line", path)
+        raise _bad("PLY header has no end_header line", path)
     newline = data.find(b"\n", end)
     body_start = len(data) if newline < 0 else newline + 1
     lines = data[:body_start].decode("ascii", "replace").splitlines()
@@ -101,23 +106,23 @@ def _header(data: bytes, path: Path):
         if words[0] == "format":
             if len(words) < 2 or words[1] not in ("ascii", "binary_little_endian",
                                                   "binary_big_endian"):
-                raise InputError(f"cannot read PLY file: line {n}: unknown PLY format {line.strip()!r}", path)
+                raise _bad(f"line {n}: unknown PLY format {line.strip()!r}", path)
             fmt = words[1]
         elif words[0] == "element":
             try:
                 elements.append(Element(words[1], int(words[2])))
             except (IndexError, ValueError):
-                raise InputError(f"cannot read PLY file: line {n}: bad element line {line.strip()!r}", path) from None
+                raise _bad(f"line {n}: bad element line {line.strip()!r}", path) from None
             if elements[-1].count < 0:
-                raise InputError(f"cannot read PLY file: line {n}: negative element count", path)
+                raise _bad(f"line {n}: negative element count", path)
         elif words[0] == "property":
             if not elements:
-                raise InputError(f"cannot read PLY file: line {n}: property before any element", path)
+                raise _bad(f"line {n}: property before any element", path)
             elements[-1].properties.append(_property(words, n, line, path))
         else:
-            raise InputError(f"cannot read PLY file: line {n}: unknown PLY header line {line.strip()!r}", path)
+            raise _bad(f"line {n}: unknown PLY header line {line.strip()!r}", path)
     if fmt is None:
-        raise InputError("cannot read PLY file: PLY header has no format line", path)
+        raise _bad("PLY header has no format line", path)
     return fmt, elements, body_start, len(lines)
 
 
@@ -127,7 +132,7 @@ def _property(words, n, line, path):
             return words[4], (TYPES[words[2]], TYPES[words[3]])
         return words[2], TYPES[words[1]]
     except (IndexError, KeyError):
-        raise InputError(f"cannot read PLY file: line {n}: bad property line {line.strip()!r}", path) from None
+        raise _bad(f"line {n}: bad property line {line.strip()!r}", path) from None
 
 
 def _binary_elements(data: bytes, offset: int, elements: list, order: str, path: Path):
@@ -138,7 +143,7 @@ def _binary_elements(data: bytes, offset: int, elements: list, order: str, path:
             dtype = np.dtype([(n, order + t) for n, t in e.properties])
             need = offset + e.count * dtype.itemsize
             if need > len(data):
-                raise InputError(f"cannot read PLY file: truncated: element {e.name!r} needs {need} bytes, the "
+                raise _bad(f"truncated: element {e.name!r} needs {need} bytes, the "
                                  f"file has {len(data)}", path)
             rec = np.frombuffer(data, dtype, count=e.count, offset=offset)
             tables[e.name] = {n: rec[n] for n, _ in e.properties}
@@ -185,7 +190,7 @@ def _binary_lists(data: bytes, offset: int, e: Element, order: str, path: Path):
             offset += np.dtype(t[0]).itemsize
             size = k * np.dtype(t[1]).itemsize
             if offset + size > len(data):
-                raise InputError(f"cannot read PLY file: truncated: element {e.name!r} runs past the end of the "
+                raise _bad(f"truncated: element {e.name!r} runs past the end of the "
                                  f"file ({len(data)} bytes)", path)
             columns[n].append(np.frombuffer(data, order + t[1], count=k, offset=offset)
                               .astype(np.int64))
@@ -197,7 +202,7 @@ def _unpack(data: bytes, offset: int, fmt: str, path: Path, e: Element):
     """The scalar of type ``fmt`` (numpy type string) at ``offset``."""
     dtype = np.dtype(fmt)
     if offset + dtype.itemsize > len(data):
-        raise InputError(f"cannot read PLY file: truncated: element {e.name!r} runs past the end of the file "
+        raise _bad(f"truncated: element {e.name!r} runs past the end of the file "
                          f"({len(data)} bytes)", path)
     return struct.unpack_from(_struct_code(dtype), data, offset)[0]
 
@@ -215,7 +220,7 @@ def _ascii_elements(body: bytes, elements: list, header_lines: int, path: Path):
     for e in elements:
         rows = lines[first:first + e.count]
         if len(rows) < e.count:
-            raise InputError(f"cannot read PLY file: truncated: header says {e.count} {e.name} records, the file "
+            raise _bad(f"truncated: header says {e.count} {e.name} records, the file "
                              f"has {len(rows)} lines for them", path)
         tables[e.name] = _ascii_records(rows, e, header_lines + first + 1, path)
         first += e.count
@@ -239,7 +244,7 @@ def _ascii_records(rows: list[str], e: Element, line0: int, path: Path):
                     out[n] = table[:, col]
                     col += 1
                 else:
-                    k = int(table[0, col]) if e.count else 0
+                    k = int(table[0, col])
                     if not (table[:, col] == k).all() or col + 1 + k > width:
                         break
                     out[n] = table[:, col + 1:col + 1 + k].astype(np.int64)
@@ -258,12 +263,12 @@ def _ascii_records(rows: list[str], e: Element, line0: int, path: Path):
                 else:
                     k = int(t[pos])
                     if len(t) < pos + 1 + k:
-                        raise InputError(f"cannot read PLY file: line {line0 + i}: {e.name} {i}: {k} indices "
+                        raise _bad(f"line {line0 + i}: {e.name} {i}: {k} indices "
                                          f"announced, {len(t) - pos - 1} given", path)
                     out[n].append([int(x) for x in t[pos + 1:pos + 1 + k]])
                     pos += 1 + k
         except (ValueError, IndexError):
-            raise InputError(f"cannot read PLY file: line {line0 + i}: cannot parse {e.name} {i}: "
+            raise _bad(f"line {line0 + i}: cannot parse {e.name} {i}: "
                              f"{rows[i].strip()[:80]!r}", path) from None
     return {n: (np.asarray(v, np.float64) if isinstance(ty, str) else v)
             for (n, ty), v in zip(e.properties, out.values())}
