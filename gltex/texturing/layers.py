@@ -202,8 +202,8 @@ class PhotoLayers:
         no free layer. Within ``depth_store_bytes`` the latest kept win; a later
         ``expect`` drops the ones no expected call uploads. True when kept."""
         photo = int(photo)
-        if photo in self._layer_of:
-            return False
+        if photo in self._layer_of or self.depth_store_bytes <= 0:
+            return False  # (before the float16 conversion: 0.05 s of a 12 MP buffer)
         return self._hold(photo, _half(depth))
 
     def _hold(self, photo: int, half: np.ndarray) -> bool:
