@@ -26,6 +26,7 @@ layout(std430, binding = 0) readonly buffer Positions { float pos[]; };  // came
 layout(std430, binding = 1) readonly buffer Faces { uint idx[]; };
 layout(std430, binding = 2) buffer Counts { uint counts[]; };
 layout(std430, binding = 3) readonly buffer Adjacency { int adj[]; };
+layout(std430, binding = 4) readonly buffer Planes { vec4 planes[]; };  // DEPTH
 
 layout(location = 0) out uint out_label;
 layout(location = 1) out float out_depth;
@@ -75,8 +76,12 @@ void main() {
                                texelFetch(canvas_labels, b + ivec2(1, 0), 0).r,
                                texelFetch(canvas_labels, b + ivec2(0, 1), 0).r,
                                texelFetch(canvas_labels, b + ivec2(1, 1), 0).r);
+        // the nearest texel is one of the four (for any finite m the clamps keep nb - b in
+        // {0, 1}^2; the outer clamp only guards the index), so its label comes from cand
+        // instead of a fifth fetch: 6 % of the pass at 12 MP on llvmpipe
         ivec2 nb = clamp(ivec2(floor(m + 0.5)), ivec2(0), size - 1);
-        label = texelFetch(canvas_labels, nb, 0).r;
+        ivec2 o = clamp(nb - b, ivec2(0), ivec2(1));
+        label = cand[o.x + 2 * o.y];
         vec3 d = vec3((m.x - canvas_k.z) / canvas_k.x, (m.y - canvas_k.w) / canvas_k.y, 1.0);
         bool uniform_block = cand[0] == cand[1] && cand[0] == cand[2] && cand[0] == cand[3];
         if (!uniform_block) {
@@ -109,7 +114,9 @@ void main() {
         }
 #ifdef DEPTH
         if (label != 0u) {
-            float t = hit(label - 1u, d, true);
+            vec4 plane = planes[label - 1u];  // shaders/face_planes.comp
+            float den = dot(plane.xyz, d);
+            float t = abs(den) > 1e-20 ? plane.w / den : -1.0;
             depth = t > 0.0 ? t : 0.0;
         }
 #endif

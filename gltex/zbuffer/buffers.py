@@ -14,8 +14,9 @@ triangle its own ray hits: the ray map holds the canvas position of every pixel'
 where the 2 x 2 canvas texels around it agree their label is taken, near triangle edges
 the ray is intersected with each candidate triangle (and, if none is hit, with their
 edge neighbours) and the nearest hit wins. Depth is the exact camera-z of the ray on the
-triangle's plane. The same pass counts the pixels of every triangle (atomic counters),
-so visibility never has to read the label image back. Without distortion the canvas is
+triangle's plane (every triangle's plane in the camera frame comes from a compute pass
+before it, ``shaders/face_planes.comp``). The same pass counts the pixels of every
+triangle (atomic counters), so visibility never has to read the label image back. Without distortion the canvas is
 the photo and the pass only counts.
 
 Photo masks (``gltex.io.masks``): ``render(camera, mask=keep)`` uploads the (H, W) bool
@@ -142,6 +143,7 @@ class LabelDepthRenderer:
         self._mask_tex = None  # R8UI photo mask of the last masked render, photo size
         self._counts = ctx.buffer(reserve=(len(self.faces) + 1) * 4)
         self._cam_vertices = ctx.buffer(reserve=rel.nbytes)
+        self._planes = ctx.buffer(reserve=len(self.faces) * 16)  # vec4 per face
         self._adjacency = ctx.buffer(edge_neighbours(self.faces).astype(np.int32).tobytes())
         lo, hi = vertices.min(0), vertices.max(0)
         self._bbox_corners = np.array([[x, y, z] for x in (lo[0], hi[0])
@@ -234,7 +236,7 @@ class LabelDepthRenderer:
         for vao in self._resolve_vaos.values():
             vao.release()
         for obj in (self._vao, self._ibo, self._vbo, self._counts, self._adjacency,
-                    self._cam_vertices):
+                    self._cam_vertices, self._planes):
             obj.release()
 
     def __enter__(self):
@@ -293,6 +295,17 @@ class LabelDepthRenderer:
                                   np.float32).reshape(h, w)
         return labels, depth, canvas, near, far
 
+    def _face_planes(self) -> None:
+        """Every face's plane in the camera frame into the planes buffer (binding 4),
+        from the camera-frame vertices bound at 0 and the faces at 1
+        (``shaders/face_planes.comp``): the resolve pass's depth then reads one vec4 per
+        pixel instead of three corners (12 % of the pass at 12 MP on llvmpipe)."""
+        prog = self.gl.compute("face_planes.comp")
+        prog["n_faces"].value = len(self.faces)
+        self._planes.bind_to_storage_buffer(4)
+        prog.run(group_x=(len(self.faces) + 63) // 64)
+        self.gl.ctx.memory_barrier()
+
     def render(self, camera: Camera, *, with_depth: bool = True, with_labels: bool = True,
                count: bool = False, mask: np.ndarray | None = None) -> CameraBuffers:
         """Buffers of the distorted photo (see the module docstring); ``count`` also
@@ -328,6 +341,8 @@ class LabelDepthRenderer:
         self._cam_vertices.write(camera.pose.transform(self.vertices).astype(np.float32))
         self._cam_vertices.bind_to_storage_buffer(0)
         self._ibo.bind_to_storage_buffer(1)
+        if with_depth and not identity:
+            self._face_planes()
         self._counts.clear()
         self._counts.bind_to_storage_buffer(2)
         self._adjacency.bind_to_storage_buffer(3)
