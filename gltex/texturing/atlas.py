@@ -65,18 +65,20 @@ class Chart:
 
 
 def pair_pixel_areas(cameras: list[Camera], vertices: np.ndarray, faces: np.ndarray,
-                     face: np.ndarray, img: np.ndarray) -> np.ndarray:
-    """Unsigned pixel area of triangle face[k] projected into photo img[k] (unclipped,
-    ignoring occlusion, through the distortion at the corners), for the given (face,
-    photo) pairs. Each photo projects every vertex once (a mesh has about half as many
-    vertices as triangles, and each triangle is in most photos' pairs)."""
-    out = np.zeros(len(face))
+                     pairs: sp.csr_matrix) -> np.ndarray:
+    """Unsigned pixel area of every (photo, triangle) pair stored in ``pairs`` (n_photos,
+    n_faces) CSR (its sparsity only), in the order of ``pairs.data``: the triangle
+    projected into the photo (unclipped, ignoring occlusion, through the distortion at
+    the corners). Each photo projects every vertex once (a mesh has about half as many
+    vertices as triangles, and each triangle is in most photos' pairs) and takes its
+    own row of pairs, so no photo scans the others'."""
+    out = np.zeros(pairs.nnz)
     for i, cam in enumerate(cameras):
-        sel = np.nonzero(img == i)[0]
-        if not sel.size:
+        a, b = pairs.indptr[i], pairs.indptr[i + 1]
+        if a == b:
             continue
-        px = cam.project(vertices)[0][faces[face[sel]]]  # (k, 3, 2) corner pixels
-        out[sel] = np.abs(signed_pixel_areas(px))
+        px = cam.project(vertices)[0][faces[pairs.indices[a:b]]]  # (k, 3, 2) corners
+        out[a:b] = np.abs(signed_pixel_areas(px))
     return out
 
 
@@ -91,13 +93,22 @@ def data_costs(vis: Visibility, centroid_obs: ColourObservations | None, gains: 
     part of a triangle (the rest hidden by other geometry) pays ``occlusion`` times the
     hidden fraction, so triangles take photos that see them whole. ``deviation``: the
     result of ``colour_deviation(centroid_obs, gains, ...)`` if the caller has it."""
-    counts = vis.pixel_counts.T.tocsr().astype(np.float64)  # faces x images
+    by_photo = vis.pixel_counts.tocsr()
+    if not by_photo.has_canonical_format:
+        by_photo = by_photo.copy()
+        by_photo.sum_duplicates()
+    counts = by_photo.T.tocsr().astype(np.float64)  # faces x images
     qmax = counts.max(axis=1).toarray().ravel()
     coo = counts.tocoo()
     face, img, q = coo.row, coo.col, coo.data
     cost = 1.0 - q / np.maximum(qmax[face], 1.0)
     if cameras is not None and occlusion > 0:
-        area = pair_pixel_areas(cameras, vertices, faces, face, img)
+        # the pairs' areas photo by photo, then into the faces x images order by the same
+        # transpose that gave ``counts`` (one structure, so one order)
+        area_by_photo = sp.csr_matrix((pair_pixel_areas(cameras, vertices, faces, by_photo),
+                                       by_photo.indices, by_photo.indptr),
+                                      shape=by_photo.shape)
+        area = area_by_photo.T.tocsr().data
         seen = np.clip(q / np.maximum(area, 1.0), 0.0, 1.0)
         cost = cost + occlusion * np.where(area >= 4.0, 1.0 - seen, 0.0)
     if centroid_obs is not None and centroid_obs.photo and consistency > 0:
@@ -119,19 +130,44 @@ def colour_deviation(obs: ColourObservations, gains: np.ndarray, n_faces: int
     face * n_photos + photo: the largest channel
     difference (8-bit units) between the photo's gain-corrected colour of one of the
     triangle's sample points and the median over the photos that see that point, the
-    largest over the triangle's points."""
+    largest over the triangle's points.
+
+    The observations arrive photo by photo (``ColourObservations.add`` per photo, in
+    photo order), each photo's points ascending: a stable sort by point (timsort over
+    that many sorted runs) groups them with the photos ascending in each group, and
+    with one sample point per triangle in triangle order (the centroids) that is
+    already the result's order; otherwise a second stable sort orders them."""
     ph = np.concatenate(obs.photo)
     pt = np.concatenate(obs.point)
-    rgb = np.concatenate(obs.rgb) * gains[ph]
-    med = _median_per_group(pt, rgb, len(obs.points))
-    dev = np.abs(rgb - med[pt]).max(axis=1)
+    n_photos = len(gains)
+    if ph.size == 0:
+        return ph, ph.copy(), np.zeros(0)
+    by_point = np.argsort(pt, kind="stable")
+    dev = None
+    for c in range(obs.rgb[0].shape[1]):
+        # one channel at a time, in place: (n,) temporaries instead of (n, 3) ones, whose
+        # fresh pages cost more than the arithmetic on them
+        v = np.concatenate([rgb[:, c] for rgb in obs.rgb]).astype(np.float64, copy=False)
+        v *= gains[ph, c]  # gain-corrected
+        v -= _median_per_group(pt, v[:, None], len(obs.points), order=by_point)[pt, 0]
+        np.abs(v, out=v)
+        dev = v if dev is None else np.maximum(dev, v, out=dev)
     views = np.bincount(pt, minlength=len(obs.points))
     dev = np.where(views[pt] >= 2, dev, 0.0)  # one view: nothing to compare with
-    key = obs.point_face[pt] * len(gains) + ph
-    uniq, inv = np.unique(key, return_inverse=True)
-    worst = np.zeros(len(uniq))
-    np.maximum.at(worst, inv, dev)
-    return uniq % len(gains), uniq // len(gains), worst
+    face = obs.point_face[pt]
+    key = face * n_photos + ph
+    photo_major = bool(np.all(ph[1:] >= ph[:-1]))
+    one_point_per_face = bool(np.all(obs.point_face[1:] > obs.point_face[:-1]))
+    if photo_major and one_point_per_face:
+        order = by_point
+    else:
+        order = np.argsort(face if photo_major else key, kind="stable")
+    key = key[order]
+    first = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+    uniq = key[first]
+    # the worst deviation of each pair (devs are >= 0 or NaN, as maximum.at from 0 gave)
+    worst = np.maximum.reduceat(dev[order], first)
+    return uniq % n_photos, uniq // n_photos, worst
 
 
 def suspect_photos(centroid_obs: ColourObservations, gains: np.ndarray, n_faces: int,
@@ -155,8 +191,55 @@ def suspect_photos(centroid_obs: ColourObservations, gains: np.ndarray, n_faces:
                          shape=(n_faces, n_photos))
 
 
-def _median_per_group(group: np.ndarray, values: np.ndarray, n_groups: int) -> np.ndarray:
-    """(n_groups, c) per-channel median of ``values`` (n, c) over rows sharing ``group``."""
+_MEDIAN_BLOCK_CELLS = 1 << 20  # cells of one dense block of groups (8 MB of float64)
+
+
+def _median_per_group(group: np.ndarray, values: np.ndarray, n_groups: int,
+                      order: np.ndarray | None = None) -> np.ndarray:
+    """(n_groups, c) per-channel median of ``values`` (n, c) over rows sharing ``group``.
+
+    The groups go, a block at a time, into rows of a dense array padded with +inf, and
+    each row is sorted (numpy's SIMD sort of short rows): 6.4 M observations of 200 k
+    groups in 0.4 s instead of 3.3 s for sorting (group, value) keys. ``order``: a stable
+    argsort of ``group`` if the caller has one. Groups much larger than the mean, NaN
+    or -0.0 (whose order against 0.0 a sort leaves open) take ``_median_by_sorting``."""
+    out = np.zeros((n_groups, values.shape[1]))
+    if len(group) == 0:
+        return out
+    counts = np.bincount(group, minlength=n_groups)
+    width = int(counts.max())
+    if (n_groups * width > 4 * len(group) + _MEDIAN_BLOCK_CELLS
+            or not np.all(np.isfinite(values))
+            or np.any((values == 0) & np.signbit(values))):
+        return _median_by_sorting(group, values, n_groups)
+    if order is None:
+        order = np.argsort(group, kind="stable")
+    grouped = values[order]
+    start = np.concatenate(([0], np.cumsum(counts)))
+    step = max(1, _MEDIAN_BLOCK_CELLS // width)
+    block = np.empty((min(step, n_groups), width))
+    for g0 in range(0, n_groups, step):
+        g1 = min(n_groups, g0 + step)
+        a, b = int(start[g0]), int(start[g1])
+        cnt = counts[g0:g1]
+        # cell of each observation: its group's row, its place within the group
+        cells = (np.repeat(np.arange(g1 - g0) * width - start[g0:g1], cnt)
+                 + np.arange(a, b))
+        ok = np.flatnonzero(cnt > 0)
+        lo = ok * width + (cnt[ok] - 1) // 2
+        hi = ok * width + cnt[ok] // 2
+        rows = block[:g1 - g0]
+        flat = rows.reshape(-1)
+        for c in range(values.shape[1]):
+            rows.fill(np.inf)
+            flat[cells] = grouped[a:b, c]
+            rows.sort(axis=1)
+            out[g0 + ok, c] = 0.5 * (flat[lo] + flat[hi])
+    return out
+
+
+def _median_by_sorting(group: np.ndarray, values: np.ndarray, n_groups: int) -> np.ndarray:
+    """``_median_per_group`` by sorting (group, value) keys, one channel at a time."""
     out = np.zeros((n_groups, values.shape[1]))
     counts = np.bincount(group, minlength=n_groups)
     start = np.concatenate([[0], np.cumsum(counts)[:-1]])
