@@ -22,30 +22,22 @@ uniform uint n_target;              // faces of the mesh; labels above it are oc
 // rasteriser runs both sides of a branch for a whole SIMD group, so a runtime switch costs
 // as much as the work it skips.
 
-layout(std430, binding = 0) readonly buffer Positions { float pos[]; };  // camera frame
-layout(std430, binding = 1) readonly buffer Faces { uint idx[]; };
+// every face in the camera frame (shaders/camera_faces.comp): tris[3f] = its corner a,
+// tris[3f + 1], tris[3f + 2] = its edges b - a, c - a; planes[f] = (n, dot(n, a))
+layout(std430, binding = 0) readonly buffer Triangles { vec4 tris[]; };
 layout(std430, binding = 2) buffer Counts { uint counts[]; };
 layout(std430, binding = 3) readonly buffer Adjacency { int adj[]; };
-layout(std430, binding = 4) readonly buffer Planes { vec4 planes[]; };  // DEPTH
+layout(std430, binding = 4) readonly buffer Planes { vec4 planes[]; };
 
 layout(location = 0) out uint out_label;
 layout(location = 1) out float out_depth;
 
-vec3 vertex_cam(uint v) {
-    return vec3(pos[3u * v], pos[3u * v + 1u], pos[3u * v + 2u]);
-}
-
 // ray parameter along d (d.z = 1, so t is camera z) of the hit on face f, or -1
-float hit(uint f, vec3 d, bool plane_only) {
-    vec3 a = vertex_cam(idx[3u * f]);
-    vec3 b = vertex_cam(idx[3u * f + 1u]);
-    vec3 c = vertex_cam(idx[3u * f + 2u]);
-    vec3 e1 = b - a, e2 = c - a;
-    if (plane_only) {
-        vec3 n = cross(e1, e2);
-        float den = dot(n, d);
-        return abs(den) > 1e-20 ? dot(n, a) / den : -1.0;
-    }
+// (Moller-Trumbore on the face's corner a and edges e1 = b - a, e2 = c - a)
+float hit(uint f, vec3 d) {
+    vec3 a = tris[3u * f].xyz;
+    vec3 e1 = tris[3u * f + 1u].xyz;
+    vec3 e2 = tris[3u * f + 2u].xyz;
     vec3 p = cross(d, e2);
     float det = dot(e1, p);
     if (abs(det) < 1e-20) return -1.0;
@@ -93,7 +85,7 @@ void main() {
                 bool seen = false;
                 for (int j = 0; j < i; ++j) seen = seen || cand[j] == l;
                 if (seen) continue;
-                float t = hit(l - 1u, d, false);
+                float t = hit(l - 1u, d);
                 if (t > 0.0 && t < best) { best = t; found = l; }
             }
 #ifdef ADJACENCY
@@ -104,7 +96,7 @@ void main() {
                     for (int e = 0; e < 3; ++e) {
                         int g = adj[3 * int(l - 1u) + e];
                         if (g < 0) continue;
-                        float t = hit(uint(g), d, false);
+                        float t = hit(uint(g), d);
                         if (t > 0.0 && t < best) { best = t; found = uint(g) + 1u; }
                     }
                 }
@@ -114,7 +106,7 @@ void main() {
         }
 #ifdef DEPTH
         if (label != 0u) {
-            vec4 plane = planes[label - 1u];  // shaders/face_planes.comp
+            vec4 plane = planes[label - 1u];  // (n, dot(n, a)): shaders/camera_faces.comp
             float den = dot(plane.xyz, d);
             float t = abs(den) > 1e-20 ? plane.w / den : -1.0;
             depth = t > 0.0 ? t : 0.0;

@@ -14,9 +14,10 @@ triangle its own ray hits: the ray map holds the canvas position of every pixel'
 where the 2 x 2 canvas texels around it agree their label is taken, near triangle edges
 the ray is intersected with each candidate triangle (and, if none is hit, with their
 edge neighbours) and the nearest hit wins. Depth is the exact camera-z of the ray on the
-triangle's plane (every triangle's plane in the camera frame comes from a compute pass
-before it, ``shaders/face_planes.comp``). The same pass counts the pixels of every
-triangle (atomic counters), so visibility never has to read the label image back. Without distortion the canvas is
+triangle's plane. A compute pass before it (``shaders/camera_faces.comp``) puts every
+triangle's corner, edges and plane in the camera frame, so the ray tests read them
+directly. The same pass counts the pixels of every triangle (atomic counters), so
+visibility never has to read the label image back. Without distortion the canvas is
 the photo and the pass only counts.
 
 Photo masks (``gltex.io.masks``): ``render(camera, mask=keep)`` uploads the (H, W) bool
@@ -144,6 +145,7 @@ class LabelDepthRenderer:
         self._counts = ctx.buffer(reserve=(len(self.faces) + 1) * 4)
         self._cam_vertices = ctx.buffer(reserve=rel.nbytes)
         self._planes = ctx.buffer(reserve=len(self.faces) * 16)  # vec4 per face
+        self._tris = ctx.buffer(reserve=len(self.faces) * 48)    # 3 vec4 per face
         self._adjacency = ctx.buffer(edge_neighbours(self.faces).astype(np.int32).tobytes())
         lo, hi = vertices.min(0), vertices.max(0)
         self._bbox_corners = np.array([[x, y, z] for x in (lo[0], hi[0])
@@ -236,7 +238,7 @@ class LabelDepthRenderer:
         for vao in self._resolve_vaos.values():
             vao.release()
         for obj in (self._vao, self._ibo, self._vbo, self._counts, self._adjacency,
-                    self._cam_vertices, self._planes):
+                    self._cam_vertices, self._planes, self._tris):
             obj.release()
 
     def __enter__(self):
@@ -295,16 +297,23 @@ class LabelDepthRenderer:
                                   np.float32).reshape(h, w)
         return labels, depth, canvas, near, far
 
-    def _face_planes(self) -> None:
-        """Every face's plane in the camera frame into the planes buffer (binding 4),
-        from the camera-frame vertices bound at 0 and the faces at 1
-        (``shaders/face_planes.comp``): the resolve pass's depth then reads one vec4 per
-        pixel instead of three corners (12 % of the pass at 12 MP on llvmpipe)."""
-        prog = self.gl.compute("face_planes.comp")
-        prog["n_faces"].value = len(self.faces)
+    def _camera_faces(self, camera: Camera) -> None:
+        """Every face in ``camera``'s frame, for the resolve pass's ray tests: its vertices
+        (float32, from float64) go up, and ``shaders/camera_faces.comp`` writes each face's
+        corner and edges (binding 0, three vec4) and plane (binding 4). The resolve pass
+        then reads three vec4 per candidate instead of three indices and nine coordinates
+        behind them, and one vec4 for the depth (together a third of the pass at 12 MP
+        on llvmpipe)."""
+        self._cam_vertices.write(camera.pose.transform(self.vertices).astype(np.float32))
+        self._cam_vertices.bind_to_storage_buffer(0)
+        self._ibo.bind_to_storage_buffer(1)
         self._planes.bind_to_storage_buffer(4)
+        self._tris.bind_to_storage_buffer(5)
+        prog = self.gl.compute("camera_faces.comp")
+        prog["n_faces"].value = len(self.faces)
         prog.run(group_x=(len(self.faces) + 63) // 64)
         self.gl.ctx.memory_barrier()
+        self._tris.bind_to_storage_buffer(0)
 
     def render(self, camera: Camera, *, with_depth: bool = True, with_labels: bool = True,
                count: bool = False, mask: np.ndarray | None = None) -> CameraBuffers:
@@ -337,12 +346,8 @@ class LabelDepthRenderer:
             prog["photo_mask"].value = 3
         if self.has_occluders:
             prog["n_target"].value = self.n_faces
-        # vertices in this camera's frame (float32, from float64), for the ray tests
-        self._cam_vertices.write(camera.pose.transform(self.vertices).astype(np.float32))
-        self._cam_vertices.bind_to_storage_buffer(0)
-        self._ibo.bind_to_storage_buffer(1)
-        if with_depth and not identity:
-            self._face_planes()
+        if not identity:  # the faces in this camera's frame, for the ray tests
+            self._camera_faces(camera)
         self._counts.clear()
         self._counts.bind_to_storage_buffer(2)
         self._adjacency.bind_to_storage_buffer(3)
