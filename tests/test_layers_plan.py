@@ -2,7 +2,8 @@
 
 ``lru_after`` must predict ``PhotoLayers.ensure`` exactly (the resampling pass plans its
 batch order with it); kept depth buffers must skip renders without changing what a layer
-holds; and the batch order and the layer count must change no texel of a resampled page:
+holds; photos loaded ahead (``prefetch``) must be loaded once per upload, on the thread
+pool; and the batch order and the layer count must change no texel of a resampled page:
 a page drawn through 3 layers (photos evicted and uploaded again, batches reordered) is
 bitwise the page drawn with every photo resident.
 """
@@ -23,8 +24,7 @@ SIZE = (48, 36)
 def _layers(gl, n, capacity, calls, depth_store_bytes=0):
     """PhotoLayers over n tiny photos whose loaders record what they were asked for."""
     w, h = SIZE
-    cams = [Camera(Intrinsics(w, h, 40.0, 40.0, w / 2, h / 2), Pose.identity(), f"p{i}.jpg")
-            for i in range(n)]
+    cams = _cameras(n)
 
     def photo(i):
         calls.append(("photo", i))
@@ -35,6 +35,12 @@ def _layers(gl, n, capacity, calls, depth_store_bytes=0):
         return _depth(i)
 
     return PhotoLayers(gl, cams, capacity, photo, depth, depth_store_bytes=depth_store_bytes)
+
+
+def _cameras(n):
+    w, h = SIZE
+    return [Camera(Intrinsics(w, h, 40.0, 40.0, w / 2, h / 2), Pose.identity(), f"p{i}.jpg")
+            for i in range(n)]
 
 
 def _depth(i):
@@ -103,6 +109,38 @@ def test_kept_depths_skip_renders(gl, store_depths):
         else:
             assert distinct < depth_loads < layers.uploads
         assert not layers._stored  # nothing kept once nothing more is expected
+    finally:
+        layers.release()
+
+
+def test_prefetch_loads_each_upload_once_ahead_on_the_pool(gl):
+    """With ``prefetch``, every upload's photo is loaded once, on the thread pool, ahead
+    of its ensure call where the order is expected, and each layer holds its photo."""
+    import threading
+
+    w, h = SIZE
+    seq = _sequence(np.random.default_rng(9), 8, 3, 30)
+    calls: list = []
+    main = threading.get_ident()
+    loaded_on: list = []
+
+    def photo(i):
+        loaded_on.append(threading.get_ident())
+        calls.append(("photo", i))
+        return np.full((h, w, 3), 10 + i, np.uint8)
+
+    layers = PhotoLayers(gl, _cameras(8), 3, photo, _depth, prefetch=2)
+    try:
+        layers.expect(seq)
+        for photos in seq:
+            layer_of = layers.ensure(photos)
+            rgba = np.frombuffer(layers.photos.read(), np.uint8).reshape(3, h, w, 4)
+            for p, layer in layer_of.items():
+                assert (rgba[layer, :, :, 0] == 10 + p).all()
+        assert len(calls) == layers.uploads  # one load per upload: none wasted or repeated
+        # only the very first upload had nothing loading ahead of it
+        assert sum(t == main for t in loaded_on) == 1
+        assert not layers._prefetched  # nothing left loading once nothing more is expected
     finally:
         layers.release()
 

@@ -21,8 +21,8 @@ visibility pass's depths of photos that found no free layer are kept there too (
 
 from __future__ import annotations
 
-import zlib
 from collections import OrderedDict
+from concurrent.futures import Future
 from typing import Callable, Sequence
 
 import cv2
@@ -32,6 +32,12 @@ import numpy as np
 from gltex.camera import Camera
 from gltex.errors import GltexError
 from gltex.gl.context import GLContext
+from gltex.texturing.threads import thread_pool
+
+try:  # Intel ISA-L: the same zlib streams, compressed 6x faster than zlib's level 1
+    from isal import isal_zlib as _deflate
+except ImportError:  # isal is a dependency; zlib reads and writes the same streams
+    import zlib as _deflate
 
 MAX_LAYERS = 32  # the candidate mask is a 32-bit uint per triangle
 BYTES_PER_TEXEL = 4 + 2  # RGBA8 photo + R16F depth
@@ -51,10 +57,10 @@ def _half(depth: np.ndarray) -> np.ndarray:
 
 
 def _pack(half: np.ndarray) -> bytes:
-    """A float16 depth buffer compressed for keeping (zlib level 1: lossless, 10-13x on
-    Sceaux's 6 MP depth buffers in 0.05 s, 26-28x on the scale benchmark's 12 MP ones in
-    0.07 s, 0.02-0.04 s to expand; a render costs 0.3-0.8 s)."""
-    return zlib.compress(np.ascontiguousarray(half).tobytes(), 1)
+    """A float16 depth buffer compressed for keeping (deflate level 1, ISA-L's: lossless,
+    29x on the scale benchmark's 12 MP depth buffers in 0.010 s, where zlib's level 1 took
+    0.059 s for 28x; 0.025 s to expand; a render costs 0.3-0.8 s)."""
+    return _deflate.compress(np.ascontiguousarray(half).tobytes(), 1)
 
 
 def lru_after(resident: Sequence[int], photos: Sequence[int], capacity: int) -> list[int]:
@@ -83,12 +89,16 @@ class PhotoLayers:
     weight (255 = full; the resampling shader multiplies it into the sample's weight);
     load_depth(i) -> (H, W) float32 metric depth of the distorted photo (0 = nothing),
     both called only for photos not resident (load_depth not for a photo whose depth is
-    kept, see ``depth_store_bytes`` and ``expect``).
+    kept, see ``depth_store_bytes`` and ``expect``). ``prefetch``: how many photos to
+    upload are loaded ahead, side by side on the thread pool (``gltex.texturing.threads``)
+    while this thread uploads and draws: the next ones of the current ``ensure`` call and,
+    after ``expect``, of the calls to come. load_photo must then be thread-safe.
     """
 
     def __init__(self, gl: GLContext, cameras: Sequence[Camera], capacity: int,
                  load_photo: Callable[[int], np.ndarray],
-                 load_depth: Callable[[int], np.ndarray], *, depth_store_bytes: int = 0):
+                 load_depth: Callable[[int], np.ndarray], *, depth_store_bytes: int = 0,
+                 prefetch: int = 0):
         self.gl = gl
         self.cameras = list(cameras)
         self.capacity = int(min(capacity, MAX_LAYERS))
@@ -108,8 +118,10 @@ class PhotoLayers:
         self.depth_store_bytes = int(depth_store_bytes)
         self._stored: dict[int, bytes] = {}  # photo -> its float16 depth, _pack'ed
         self.depths_reused = 0
-        # (photos asked for, photos it will upload) of each coming ensure() call (expect)
-        self._future: list[tuple[set[int], set[int]]] = []
+        # (photos asked for, photos it will upload in order) of each coming ensure() call
+        self._future: list[tuple[set[int], tuple[int, ...]]] = []
+        self.prefetch = max(0, int(prefetch))
+        self._prefetched: dict[int, Future] = {}  # photo -> its load_photo on the pool
 
     def resident(self) -> dict[int, int]:
         """photo -> layer of the resident photos, least recently used first."""
@@ -130,12 +142,29 @@ class PhotoLayers:
         for p in photos:
             if p in self._layer_of:
                 self._layer_of.move_to_end(p)
-        for p in after[len(self._layer_of):]:  # the missing ones, in the order asked
+        missing = after[len(self._layer_of):]  # in the order asked
+        coming = missing + [p for _, up in self._future for p in up]
+        for k, p in enumerate(missing):
+            loading = self._prefetched.pop(p, None)
+            self._prefetch(coming[k + 1:])  # the next ones load while this one uploads
             layer = spare.pop(0)
-            self._upload(p, layer)
+            self._upload(p, layer, loading)
             self._layer_of[p] = layer
+        self._prefetch(coming[len(missing):])  # the next calls' first uploads
         self._forget_unexpected()
         return {p: self._layer_of[p] for p in photos}
+
+    def _prefetch(self, coming: list[int]) -> None:
+        """Have the first ``prefetch`` photos of ``coming`` (the uploads to come, in
+        order) loading on the thread pool, and drop loads no longer among them."""
+        if not self.prefetch:
+            return
+        want = list(dict.fromkeys(coming))[:self.prefetch]
+        for p in [p for p in self._prefetched if p not in want]:
+            self._prefetched.pop(p).cancel()
+        for p in want:
+            if p not in self._prefetched:
+                self._prefetched[p] = thread_pool().submit(self._load_photo, p)
 
     def expect(self, batches: Sequence[Sequence[int]]) -> None:
         """The photo sets the coming ``ensure`` calls will ask for, in order (each call
@@ -146,7 +175,8 @@ class PhotoLayers:
         for photos in batches:
             photos = [int(p) for p in photos]
             held = set(resident)
-            self._future.append((set(photos), {p for p in photos if p not in held}))
+            self._future.append((set(photos), tuple(p for p in dict.fromkeys(photos)
+                                                    if p not in held)))
             resident = lru_after(resident, photos, self.capacity)
         self._forget_unexpected()
 
@@ -156,13 +186,14 @@ class PhotoLayers:
         return next((k for k, (_, up) in enumerate(self._future) if photo in up),
                     len(self._future))
 
-    def _keep_depth(self, photo: int, half: np.ndarray) -> None:
+    def _keep_depth(self, photo: int, half: np.ndarray, packed: bytes | None = None) -> None:
         """Keep ``photo``'s float16 depth if an expected call will upload it again, within
         ``depth_store_bytes``: the kept depths uploaded latest are dropped first (Belady's
-        rule)."""
+        rule). ``packed``: the depth already compressed (``_pack``), when it came from the
+        store: kept as it is instead of compressed again."""
         if self.depth_store_bytes <= 0 or self._next_use(photo) == len(self._future):
             return
-        self._stored[photo] = _pack(half)
+        self._stored[photo] = _pack(half) if packed is None else packed
         while self.stored_bytes() > self.depth_store_bytes:
             del self._stored[max(self._stored, key=self._next_use)]
 
@@ -223,16 +254,17 @@ class PhotoLayers:
         """The layers no photo holds, ascending."""
         return sorted(set(range(self.capacity)) - set(self._layer_of.values()))
 
-    def _upload(self, photo: int, layer: int) -> None:
-        rgb = self._load_photo(photo)
+    def _upload(self, photo: int, layer: int, loading: Future | None = None) -> None:
+        """Load (or take from ``loading``, its prefetch) and upload ``photo``."""
+        rgb = self._load_photo(photo) if loading is None else loading.result()
         packed = self._stored.pop(photo, None)
         if packed is None:
             depth = self._load_depth(photo)
         else:
             w, h = self.cameras[photo].intrinsics.size
-            depth = np.frombuffer(zlib.decompress(packed), np.float16).reshape(h, w)
+            depth = np.frombuffer(_deflate.decompress(packed), np.float16).reshape(h, w)
             self.depths_reused += 1
-        self._keep_depth(photo, self._write(photo, layer, rgb, depth))
+        self._keep_depth(photo, self._write(photo, layer, rgb, depth), packed)
 
     def _write(self, photo: int, layer: int, rgb: np.ndarray, depth: np.ndarray
                ) -> np.ndarray:
@@ -266,6 +298,7 @@ class PhotoLayers:
         return len(set(self._layer_of) | photos) <= self.capacity
 
     def release(self) -> None:
+        self._prefetch([])
         self._stored.clear()
         self.photos.release()
         self.depths.release()

@@ -73,7 +73,8 @@ from gltex.zbuffer.occluders import (DetectionSettings, OcclusionMask, detect_oc
                                      save_occlusion_masks)
 from gltex.zbuffer.products import is_panoramic, panoramic_buffers
 
-PREFETCH_PHOTOS = 2  # photos the visibility pass decodes ahead of the one it renders
+PREFETCH_PHOTOS = 2  # photos the visibility pass decodes ahead of the one it renders, and
+# the photo layers ahead of the one they upload (PhotoLayers' prefetch)
 DEFAULT_GAIN_TOLERANCE = 0.006  # relative spread: +-0.3 %, under 0.8 of a level at 255
 
 
@@ -487,7 +488,8 @@ class ResidentScene:
         if self._layers is None:
             self._layers = PhotoLayers(self.gl, self._cameras, self._capacity,
                                        self._layer_photo, self._depth,
-                                       depth_store_bytes=self._depth_store_budget())
+                                       depth_store_bytes=self._depth_store_budget(),
+                                       prefetch=PREFETCH_PHOTOS)
         return self._layers
 
     def _release_layers(self):
