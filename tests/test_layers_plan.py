@@ -115,7 +115,8 @@ def test_kept_depths_skip_renders(gl, store_depths):
 
 def test_prefetch_loads_each_upload_once_ahead_on_the_pool(gl):
     """With ``prefetch``, every upload's photo is loaded once, on the thread pool, ahead
-    of its ensure call where the order is expected, and each layer holds its photo."""
+    of its ensure call where the order is expected, and each layer holds its photo and
+    its depth (kept depths expanded ahead too)."""
     import threading
 
     w, h = SIZE
@@ -129,14 +130,19 @@ def test_prefetch_loads_each_upload_once_ahead_on_the_pool(gl):
         calls.append(("photo", i))
         return np.full((h, w, 3), 10 + i, np.uint8)
 
-    layers = PhotoLayers(gl, _cameras(8), 3, photo, _depth, prefetch=2)
+    layers = PhotoLayers(gl, _cameras(8), 3, photo, _depth, prefetch=2,
+                         depth_store_bytes=100 * _packed_size(8))
     try:
         layers.expect(seq)
         for photos in seq:
             layer_of = layers.ensure(photos)
             rgba = np.frombuffer(layers.photos.read(), np.uint8).reshape(3, h, w, 4)
-            for p, layer in layer_of.items():
+            depth = np.frombuffer(layers.depths.read(), np.float16).reshape(3, h, w)
+            for p, layer in layer_of.items():  # its photo, and its depth expanded ahead
                 assert (rgba[layer, :, :, 0] == 10 + p).all()
+                assert (rgba[layer, :, :, 3] == 255).all()
+                assert (depth[layer] == _depth(p).astype(np.float16)).all()
+        assert layers.depths_reused > 0
         assert len(calls) == layers.uploads  # one load per upload: none wasted or repeated
         # only the very first upload had nothing loading ahead of it
         assert sum(t == main for t in loaded_on) == 1

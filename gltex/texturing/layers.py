@@ -63,6 +63,20 @@ def _pack(half: np.ndarray) -> bytes:
     return _deflate.compress(np.ascontiguousarray(half).tobytes(), 1)
 
 
+def _unpack(packed: bytes, size: tuple[int, int]) -> np.ndarray:
+    """A ``_pack``'ed depth buffer of ``size`` (W, H) back as (H, W) float16."""
+    w, h = size
+    return np.frombuffer(_deflate.decompress(packed), np.float16).reshape(h, w)
+
+
+def _rgba(rgb: np.ndarray) -> np.ndarray:
+    """A photo as its layer holds it: (H, W, 4) uint8 RGBA, alpha 255 where it had none
+    (cv2's SIMD copy, several times numpy's strided one)."""
+    if rgb.shape[2] == 4:
+        return np.ascontiguousarray(rgb, dtype=np.uint8)
+    return cv2.cvtColor(np.ascontiguousarray(rgb, dtype=np.uint8), cv2.COLOR_RGB2RGBA)
+
+
 def lru_after(resident: Sequence[int], photos: Sequence[int], capacity: int) -> list[int]:
     """The photos resident after ``PhotoLayers.ensure(photos)``, least recently used first,
     given those resident before (``resident``, least recently used first): the photos
@@ -90,9 +104,10 @@ class PhotoLayers:
     load_depth(i) -> (H, W) float32 metric depth of the distorted photo (0 = nothing),
     both called only for photos not resident (load_depth not for a photo whose depth is
     kept, see ``depth_store_bytes`` and ``expect``). ``prefetch``: how many photos to
-    upload are loaded ahead, side by side on the thread pool (``gltex.texturing.threads``)
-    while this thread uploads and draws: the next ones of the current ``ensure`` call and,
-    after ``expect``, of the calls to come. load_photo must then be thread-safe.
+    upload are prepared ahead (loaded, made RGBA, their kept depth expanded), side by
+    side on the thread pool (``gltex.texturing.threads``) while this thread uploads and
+    draws: the next ones of the current ``ensure`` call and, after ``expect``, of the
+    calls to come. load_photo must then be thread-safe.
     """
 
     def __init__(self, gl: GLContext, cameras: Sequence[Camera], capacity: int,
@@ -121,7 +136,7 @@ class PhotoLayers:
         # (photos asked for, photos it will upload in order) of each coming ensure() call
         self._future: list[tuple[set[int], tuple[int, ...]]] = []
         self.prefetch = max(0, int(prefetch))
-        self._prefetched: dict[int, Future] = {}  # photo -> its load_photo on the pool
+        self._prefetched: dict[int, Future] = {}  # photo -> its _load_ahead on the pool
 
     def resident(self) -> dict[int, int]:
         """photo -> layer of the resident photos, least recently used first."""
@@ -164,7 +179,15 @@ class PhotoLayers:
             self._prefetched.pop(p).cancel()
         for p in want:
             if p not in self._prefetched:
-                self._prefetched[p] = thread_pool().submit(self._load_photo, p)
+                self._prefetched[p] = thread_pool().submit(self._load_ahead, p,
+                                                           self._stored.get(p))
+
+    def _load_ahead(self, photo: int, packed: bytes | None):
+        """What uploading ``photo`` takes, prepared on the thread pool: (its RGBA, the
+        kept depth ``packed`` it was given, that depth expanded (None without one))."""
+        rgba = _rgba(self._load_photo(photo))
+        size = self.cameras[photo].intrinsics.size
+        return rgba, packed, None if packed is None else _unpack(packed, size)
 
     def expect(self, batches: Sequence[Sequence[int]]) -> None:
         """The photo sets the coming ``ensure`` calls will ask for, in order (each call
@@ -255,26 +278,24 @@ class PhotoLayers:
         return sorted(set(range(self.capacity)) - set(self._layer_of.values()))
 
     def _upload(self, photo: int, layer: int, loading: Future | None = None) -> None:
-        """Load (or take from ``loading``, its prefetch) and upload ``photo``."""
-        rgb = self._load_photo(photo) if loading is None else loading.result()
+        """Load (or take from ``loading``, its ``_load_ahead``) and upload ``photo``."""
+        rgba, packed_ahead, depth_ahead = ((_rgba(self._load_photo(photo)), None, None)
+                                           if loading is None else loading.result())
         packed = self._stored.pop(photo, None)
         if packed is None:
             depth = self._load_depth(photo)
-        else:
-            w, h = self.cameras[photo].intrinsics.size
-            depth = np.frombuffer(_deflate.decompress(packed), np.float16).reshape(h, w)
+        else:  # expanded ahead unless the store holds another depth for it since
+            depth = (depth_ahead if packed is packed_ahead and depth_ahead is not None
+                     else _unpack(packed, self.cameras[photo].intrinsics.size))
             self.depths_reused += 1
-        self._keep_depth(photo, self._write(photo, layer, rgb, depth), packed)
+        self._keep_depth(photo, self._write(photo, layer, rgba, depth), packed)
 
     def _write(self, photo: int, layer: int, rgb: np.ndarray, depth: np.ndarray
                ) -> np.ndarray:
         """Upload ``rgb`` and ``depth`` into ``layer``; returns the float16 depth written."""
         cam = self.cameras[photo]
         w, h = cam.intrinsics.size
-        if rgb.shape[2] == 4:
-            rgba = np.ascontiguousarray(rgb, dtype=np.uint8)
-        else:  # alpha 255; cv2's SIMD copy, several times numpy's strided one
-            rgba = cv2.cvtColor(np.ascontiguousarray(rgb, dtype=np.uint8), cv2.COLOR_RGB2RGBA)
+        rgba = _rgba(rgb)
         self.photos.write(rgba, viewport=(0, 0, layer, w, h, 1))
         del rgba
         half = _half(depth)
