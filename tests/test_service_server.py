@@ -308,17 +308,19 @@ def _wait_running(client, job_id, timeout_s=120, *, finished_ok=False):
 
 def test_cancel_a_running_job(service, client, scene_id):
     # a cancel that the service answered with cancel_requested wins, however close to
-    # its end the job is; one that came after the job completed gets 409: try another
-    for attempt in range(3):
+    # its end the job is; one that came after the job completed gets 409: try another,
+    # with twice the texels (a faster machine or build finishes small jobs between polls)
+    for attempt in range(6):
         job = client.post("/jobs", json={"kind": "texture", "scene_id": scene_id, "options": {
-            **FAST, "mode": "atlas", "max_texels": FAST["max_texels"] + attempt}}).json()
-        _wait_running(client, job["id"])
+            **FAST, "mode": "atlas", "max_texels": FAST["max_texels"] << attempt}}).json()
+        if _wait_running(client, job["id"], finished_ok=True)["state"] == "completed":
+            continue
         r = client.post(f"/jobs/{job['id']}/cancel")
         if r.status_code == 200 and r.json()["cancel_requested"]:
             break
         assert wait_job(client, job["id"], 120)["state"] == "completed", r.text
     else:
-        pytest.fail("three atlas jobs each completed before the cancel request")
+        pytest.fail("six atlas jobs each completed before the cancel request")
     done = wait_job(client, job["id"], 120)
     assert done["state"] == "cancelled" and done["error"] == "cancelled on request"
     assert not (service.data_dir / "results" / job["id"]).exists()
@@ -369,11 +371,11 @@ def test_worker_killed_mid_job_is_retried(service, client, scene_id):
     # The kill is only a kill mid-job if the job is still running when the worker dies:
     # kill_worker says which job the dead worker still held. A job that finished before
     # the kill landed (the worker died idle) is no test of the retry: take another one.
-    for attempt in range(3):
-        # new options: a full texture run, with 4x FAST's texels so that it runs long
-        # enough for the kill to land
+    for attempt in range(6):
+        # new options: a full texture run, with 4x FAST's texels and twice as many at each
+        # attempt, so that it runs long enough for the kill to land
         options = {**FAST, "colour_adjust": False,
-                   "max_texels": 4 * FAST["max_texels"] + attempt}
+                   "max_texels": (4 * FAST["max_texels"]) << attempt}
         job = client.post("/jobs", json={"kind": "texture", "scene_id": scene_id,
                                          "options": options}).json()
         running = _wait_running(client, job["id"], finished_ok=True)
@@ -385,7 +387,7 @@ def test_worker_killed_mid_job_is_retried(service, client, scene_id):
             break
         assert wait_job(client, job["id"], 240)["state"] == "completed"
     else:
-        pytest.fail("three texture jobs each finished before the SIGKILL reached them")
+        pytest.fail("six texture jobs each finished before the SIGKILL reached them")
     assert hit.id == job["id"] and hit.attempts == 1
     done = wait_job(client, job["id"], 240)
     assert done["state"] == "completed", done["error"]
