@@ -194,6 +194,7 @@ class PhotoLayers:
         that asks for the first one drops it); replaces what was expected before. Which
         photos each call will upload is predicted with ``lru_after``."""
         self._future = []
+        self._prefetch([])  # what was loaded ahead belongs to the order before
         resident = list(self._layer_of)
         for photos in batches:
             photos = [int(p) for p in photos]
@@ -309,6 +310,9 @@ class PhotoLayers:
         for p in photos:
             self._layer_of.pop(int(p), None)
             self._stored.pop(int(p), None)
+            loading = self._prefetched.pop(int(p), None)
+            if loading is not None:  # loaded ahead from what it was
+                loading.cancel()
 
     def nbytes(self) -> int:
         """Memory of the two array textures (RGBA8 + R16F per layer), bytes."""
