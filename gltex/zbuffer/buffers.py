@@ -18,7 +18,9 @@ triangle's plane. A compute pass before it (``shaders/camera_faces.comp``) puts 
 triangle's corner, edges and plane in the camera frame, so the ray tests read them
 directly. The same pass counts the pixels of every triangle (atomic counters), so
 visibility never has to read the label image back. Without distortion the canvas is
-the photo and the pass only counts.
+the photo and the pass only counts. On llvmpipe, an undistorted photo without mask or
+occluders whose labels are read back anyway skips the pass: its canvas is read, and its
+pixels are counted on the CPU (``_canvas_buffers``).
 
 Photo masks (``gltex.io.masks``): ``render(camera, mask=keep)`` uploads the (H, W) bool
 mask to the resolve pass, which gives every masked pixel label 0 and depth 0 before it is
@@ -144,6 +146,9 @@ class LabelDepthRenderer:
         self._mask_tex = None  # R8UI photo mask of the last masked render, photo size
         self._counts = ctx.buffer(reserve=(len(self.faces) + 1) * 4)
         self._cam_vertices = ctx.buffer(reserve=rel.nbytes)
+        # llvmpipe runs the resolve pass's atomic counters on the CPU: an undistorted photo
+        # whose labels are read anyway is read straight from its canvas (_canvas_buffers)
+        self._read_canvas_directly = gl.is_software
         self._planes = ctx.buffer(reserve=len(self.faces) * 16)  # vec4 per face
         self._tris = ctx.buffer(reserve=len(self.faces) * 48)    # 3 vec4 per face
         self._adjacency = ctx.buffer(edge_neighbours(self.faces).astype(np.int32).tobytes())
@@ -297,6 +302,23 @@ class LabelDepthRenderer:
                                   np.float32).reshape(h, w)
         return labels, depth, canvas, near, far
 
+    def _canvas_buffers(self, size: tuple[int, int], near: float, far: float, *,
+                        with_depth: bool, count: bool) -> CameraBuffers:
+        """``render``'s buffers of an undistorted photo (its canvas is the photo) with no
+        mask and no occluders, read straight from the canvas: the labels and depth the
+        resolve pass would copy, and the counts by np.bincount of the labels, the same
+        numbers as its atomic counters. On llvmpipe, for a 6 MP photo (Sceaux), this takes
+        0.047 s against the pass's 0.124 s, because the counters run on the CPU there. A
+        GPU keeps the pass."""
+        w, h = size
+        labels = read_attachment(self._fbo, 0, (h, w), np.uint32)
+        depth = read_attachment(self._fbo, 1, (h, w), np.float32) if with_depth else None
+        counts = None
+        if count:
+            counts = np.bincount(labels.ravel(), minlength=self.n_faces + 1)
+            counts = counts[1:self.n_faces + 1].astype(np.int64, copy=False)
+        return CameraBuffers(labels, depth, near, far, counts)
+
     def _camera_faces(self, camera: Camera) -> None:
         """Every face in ``camera``'s frame, for the resolve pass's ray tests: its vertices
         (float32, from float64) go up, and ``shaders/camera_faces.comp`` writes each face's
@@ -323,6 +345,10 @@ class LabelDepthRenderer:
         _, _, canvas, near, far = self.render_canvas(camera, read=False)
         ctx = self.gl.ctx
         identity = canvas.is_identity
+        if (identity and with_labels and mask is None and not self.has_occluders
+                and self._read_canvas_directly):
+            return self._canvas_buffers(camera.intrinsics.size, near, far,
+                                        with_depth=with_depth, count=count)
         prog, vao = self._resolve_program(identity=identity, depth=with_depth, counts=count,
                                           mask=mask is not None)
         W, H = camera.intrinsics.size
