@@ -293,14 +293,16 @@ class LabelDepthRenderer:
         self._prog["projection"].write(gl_matrix_bytes(gl_projection(canvas.intrinsics, near,
                                                                      far)))
         self._vao.render(moderngl.TRIANGLES)
-        labels = depth = None
-        if read:
-            w, h = size
-            labels = np.frombuffer(fbo.read(attachment=0, components=1, dtype="u4"),
-                                   np.uint32).reshape(h, w)
-            depth = np.frombuffer(fbo.read(attachment=1, components=1, dtype="f4"),
-                                  np.float32).reshape(h, w)
+        labels, depth = self._read_canvas(size) if read else (None, None)
         return labels, depth, canvas, near, far
+
+    def _read_canvas(self, size: tuple[int, int], with_depth: bool = True):
+        """(labels, depth) of the canvas of ``size`` (W, H) last drawn, read back (depth
+        None without ``with_depth``)."""
+        w, h = size
+        labels = read_attachment(self._fbo, 0, (h, w), np.uint32)
+        depth = read_attachment(self._fbo, 1, (h, w), np.float32) if with_depth else None
+        return labels, depth
 
     def _canvas_buffers(self, size: tuple[int, int], near: float, far: float, *,
                         with_depth: bool, count: bool) -> CameraBuffers:
@@ -310,13 +312,8 @@ class LabelDepthRenderer:
         numbers as its atomic counters. On llvmpipe, for a 6 MP photo (Sceaux), this takes
         0.047 s against the pass's 0.124 s, because the counters run on the CPU there. A
         GPU keeps the pass."""
-        w, h = size
-        labels = read_attachment(self._fbo, 0, (h, w), np.uint32)
-        depth = read_attachment(self._fbo, 1, (h, w), np.float32) if with_depth else None
-        counts = None
-        if count:
-            counts = np.bincount(labels.ravel(), minlength=self.n_faces + 1)
-            counts = counts[1:self.n_faces + 1].astype(np.int64, copy=False)
+        labels, depth = self._read_canvas(size, with_depth)
+        counts = label_counts(labels, self.n_faces) if count else None
         return CameraBuffers(labels, depth, near, far, counts)
 
     def _camera_faces(self, camera: Camera) -> None:
@@ -388,6 +385,13 @@ class LabelDepthRenderer:
         if with_depth:
             depth = read_attachment(fbo, 1, (H, W), np.float32)
         return CameraBuffers(labels, depth, near, far, counts)
+
+
+def label_counts(labels: np.ndarray, n_faces: int) -> np.ndarray:
+    """(n_faces,) int64 pixels of each triangle in a label image (label = face + 1, 0 =
+    nothing), as the resolve pass's counters give them."""
+    return np.bincount(labels.ravel(), minlength=n_faces + 1)[1:n_faces + 1].astype(
+        np.int64, copy=False)
 
 
 def edge_neighbours(faces: np.ndarray) -> np.ndarray:

@@ -18,7 +18,7 @@ from gltex.camera import Camera
 from gltex.gl.context import GLContext
 from gltex.io.atomic import atomic_output
 from gltex.progress import ProgressFn, silent
-from gltex.zbuffer.buffers import CameraBuffers, LabelDepthRenderer
+from gltex.zbuffer.buffers import CameraBuffers, LabelDepthRenderer, label_counts
 from gltex.zbuffer.culling import CullingOptions, candidate_mask, face_geometry
 
 
@@ -99,8 +99,7 @@ def panoramic_buffers(renderer, camera, n_faces: int, mask: np.ndarray | None = 
     if mask is not None:
         labels = np.where(mask, labels, 0).astype(np.uint32)
         depth = np.where(mask, depth, 0).astype(np.float32)
-    counts = np.bincount(labels.ravel(), minlength=n_faces + 1)[1:n_faces + 1]
-    return CameraBuffers(labels, depth, buf.near, buf.far, counts.astype(np.int64))
+    return CameraBuffers(labels, depth, buf.near, buf.far, label_counts(labels, n_faces))
 
 
 def compute_visibility(gl: GLContext, vertices: np.ndarray, faces: np.ndarray,
