@@ -283,8 +283,7 @@ def load_mesh(path: str | Path, *, degenerate: Degenerate = "drop", area_tol: fl
     elif suffix == ".off":
         vertices, polygons, lines = _read_off(p)
     elif suffix == ".ply":
-        vertices, polygons = _read_ply(p)
-        lines = _ply_ascii_lines(p)
+        vertices, polygons, lines = _read_ply(p)
     else:
         vertices, polygons, geometries, skipped = _read_gltf(p, gltf_y_up)
     vertices = _check_vertices(vertices, p, lines[0])
@@ -472,36 +471,11 @@ def _read_off(path: Path):
 
 
 def _read_ply(path: Path):
-    """ASCII or binary PLY (gltex.io.ply): vertices and polygons in file order."""
-    from gltex.io.ply import read_ply
+    """ASCII or binary PLY (gltex.io.ply): vertices and polygons in file order, and the
+    file line of each vertex and face (ASCII; None for binary)."""
+    from gltex.io.ply import read_ply_with_lines
 
-    return read_ply(path)
-
-
-def _ply_ascii_lines(path: Path):
-    """(line of each vertex, line of each face) of an ASCII PLY (one element per line, in the
-    header's element order), or (None, None) for a binary PLY or a header not understood."""
-    counts, n = [], 0
-    try:
-        with open(path, "rb") as f:
-            for raw in f:
-                n += 1
-                words = raw.decode("ascii", "replace").split()
-                if n == 2 and words[:2] != ["format", "ascii"]:
-                    return None, None
-                if words[:1] == ["element"] and len(words) >= 3:
-                    counts.append((words[1], int(words[2])))
-                if words[:1] == ["end_header"]:
-                    break
-                if n > 10000:
-                    return None, None
-    except (OSError, ValueError):
-        return None, None
-    first, out = n + 1, {}
-    for name, count in counts:
-        out[name] = np.arange(first, first + count)
-        first += count
-    return out.get("vertex"), out.get("face")
+    return read_ply_with_lines(path)
 
 
 def _read_gltf(path: Path, y_up: bool):

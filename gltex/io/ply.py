@@ -23,7 +23,6 @@ Every problem is an InputError naming the file (and, for ASCII, the line).
 
 from __future__ import annotations
 
-import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -61,6 +60,14 @@ def _bad(problem: str, path: Path) -> InputError:
 def read_ply(path) -> tuple[np.ndarray, np.ndarray | list]:
     """(vertices (n, 3) float64 in file order, polygons) of a PLY mesh: polygons an (m, k)
     int64 array when every face has k corners, else a list of int sequences."""
+    vertices, polygons, _ = read_ply_with_lines(path)
+    return vertices, polygons
+
+
+def read_ply_with_lines(path):
+    """``read_ply``'s (vertices, polygons) and (vertex lines, face lines): the file line
+    of every vertex and face record ((n,) and (m,) int arrays) in an ASCII PLY, for error
+    messages; (None, None) in a binary one."""
     path = Path(path)
     data = path.read_bytes()
     fmt, elements, body_start, header_lines = _header(data, path)
@@ -85,7 +92,19 @@ def read_ply(path) -> tuple[np.ndarray, np.ndarray | list]:
     name = next((n for n in FACE_LISTS if n in fnames), None)
     if name is None:
         raise InputError(f"PLY face element has no vertex_indices property ({fnames})", path)
-    return vertices, tables["face"][name]
+    return vertices, tables["face"][name], _record_lines(fmt, elements, header_lines)
+
+
+def _record_lines(fmt: str, elements: list, header_lines: int):
+    """(vertex lines, face lines) of an ASCII body (one record per line, elements in
+    header order, from the line after end_header); (None, None) for a binary one."""
+    if fmt != "ascii":
+        return None, None
+    lines, first = {}, header_lines + 1
+    for e in elements:
+        lines[e.name] = np.arange(first, first + e.count)  # the last of a name, as read
+        first += e.count
+    return lines.get("vertex"), lines.get("face")
 
 
 def _header(data: bytes, path: Path):
@@ -144,7 +163,7 @@ def _binary_elements(data: bytes, offset: int, elements: list, order: str, path:
             need = offset + e.count * dtype.itemsize
             if need > len(data):
                 raise _bad(f"truncated: element {e.name!r} needs {need} bytes, the "
-                                 f"file has {len(data)}", path)
+                           f"file has {len(data)}", path)
             rec = np.frombuffer(data, dtype, count=e.count, offset=offset)
             tables[e.name] = {n: rec[n] for n, _ in e.properties}
             offset = need
@@ -191,7 +210,7 @@ def _binary_lists(data: bytes, offset: int, e: Element, order: str, path: Path):
             size = k * np.dtype(t[1]).itemsize
             if offset + size > len(data):
                 raise _bad(f"truncated: element {e.name!r} runs past the end of the "
-                                 f"file ({len(data)} bytes)", path)
+                           f"file ({len(data)} bytes)", path)
             columns[n].append(np.frombuffer(data, order + t[1], count=k, offset=offset)
                               .astype(np.int64))
             offset += size
@@ -199,18 +218,12 @@ def _binary_lists(data: bytes, offset: int, e: Element, order: str, path: Path):
 
 
 def _unpack(data: bytes, offset: int, fmt: str, path: Path, e: Element):
-    """The scalar of type ``fmt`` (numpy type string) at ``offset``."""
+    """The scalar of type ``fmt`` (numpy type string) at ``offset``, as a Python number."""
     dtype = np.dtype(fmt)
     if offset + dtype.itemsize > len(data):
         raise _bad(f"truncated: element {e.name!r} runs past the end of the file "
-                         f"({len(data)} bytes)", path)
-    return struct.unpack_from(_struct_code(dtype), data, offset)[0]
-
-
-def _struct_code(dtype: np.dtype) -> str:
-    codes = {"i1": "b", "u1": "B", "i2": "h", "u2": "H", "i4": "i", "u4": "I", "f4": "f",
-             "f8": "d"}
-    return (">" if dtype.byteorder == ">" else "<") + codes[dtype.str[1:]]
+                   f"({len(data)} bytes)", path)
+    return np.frombuffer(data, dtype, count=1, offset=offset)[0].item()
 
 
 def _ascii_elements(body: bytes, elements: list, header_lines: int, path: Path):
@@ -221,7 +234,7 @@ def _ascii_elements(body: bytes, elements: list, header_lines: int, path: Path):
         rows = lines[first:first + e.count]
         if len(rows) < e.count:
             raise _bad(f"truncated: header says {e.count} {e.name} records, the file "
-                             f"has {len(rows)} lines for them", path)
+                       f"has {len(rows)} lines for them", path)
         tables[e.name] = _ascii_records(rows, e, header_lines + first + 1, path)
         first += e.count
     return tables
@@ -264,11 +277,11 @@ def _ascii_records(rows: list[str], e: Element, line0: int, path: Path):
                     k = int(t[pos])
                     if len(t) < pos + 1 + k:
                         raise _bad(f"line {line0 + i}: {e.name} {i}: {k} indices "
-                                         f"announced, {len(t) - pos - 1} given", path)
+                                   f"announced, {len(t) - pos - 1} given", path)
                     out[n].append([int(x) for x in t[pos + 1:pos + 1 + k]])
                     pos += 1 + k
         except (ValueError, IndexError):
             raise _bad(f"line {line0 + i}: cannot parse {e.name} {i}: "
-                             f"{rows[i].strip()[:80]!r}", path) from None
+                       f"{rows[i].strip()[:80]!r}", path) from None
     return {n: (np.asarray(v, np.float64) if isinstance(ty, str) else v)
             for (n, ty), v in zip(e.properties, out.values())}
